@@ -22,6 +22,10 @@ set_target_properties(exodus::exodus PROPERTIES
   INTERFACE_LINK_LIBRARIES "${NETCDF_LIBRARY}")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No contraction of a*b+c into FMAs behind the source's back: scalar and (later) vector paths,
+# and machines with and without FMA, round alike.
+set(CRUMPLE_FP_CONTRACT "-ffp-contract=off" CACHE STRING "floating-point contraction flag")
+add_compile_options(${CRUMPLE_FP_CONTRACT})
 
 add_subdirectory(src)
 add_subdirectory(examples)

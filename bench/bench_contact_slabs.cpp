@@ -73,20 +73,15 @@ void BM_ContactSlabs(benchmark::State& bs) {
   m.contacts.push_back(ci);
   solver::Solver s(m, options);
   s.initialize();
-  s.synchronize_velocities();
   // Into contact first (the 0.001 gap closes in about 7 cycles), then measure.
   for (int k = 0; k < 20; ++k) {
-    s.advance_nodes();
-    s.compute_forces();
-    s.synchronize_velocities();
+    s.step();
   }
   const double contact0 = s.phase_times().seconds[solver::kContact];
   const auto cycle0 = s.state().cycle;
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : bs) {
-    s.advance_nodes();
-    s.compute_forces();
-    s.synchronize_velocities();
+    s.step();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cycles = static_cast<double>(s.state().cycle - cycle0);

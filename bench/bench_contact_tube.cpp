@@ -29,15 +29,8 @@ const model::Model& tube_model() {
 void BM_ContactTube(benchmark::State& bs) {
   const model::Model& m = tube_model();
   solver::Solver s(m, {});
-  const double tssfac = m.timestep.tssfac > 0.0 ? m.timestep.tssfac : 0.9;
-  // One cycle as Solver::run takes it: v^n, the stable step from the last element pass,
-  // x^{n+1}, f^{n+1}.
-  auto cycle = [&] {
-    s.synchronize_velocities();
-    s.mutable_state().dt = std::min(tssfac * s.governing().dt, s.end_time() - s.state().time);
-    s.advance_nodes();
-    s.compute_forces();
-  };
+  // One cycle as Solver::run takes it.
+  auto cycle = [&] { s.step(); };
   s.initialize();
   const std::int64_t warmup = bs.range(0);
   while (s.state().cycle < warmup) cycle();

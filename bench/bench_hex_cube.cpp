@@ -50,11 +50,8 @@ void BM_HexCube(benchmark::State& bs) {
   solver::Solver s(m, {});
   s.initialize();
   const double elements = static_cast<double>(s.mesh().num_elements);
-  s.synchronize_velocities();
   for (auto _ : bs) {
-    s.advance_nodes();
-    s.compute_forces();
-    s.synchronize_velocities();
+    s.step();
   }
   bs.counters["elements"] = elements;
   bs.counters["elem_cycles_per_s"] = benchmark::Counter(

@@ -1,4 +1,4 @@
-# Layers link one way only: core -> model -> element, material, contact -> solver -> io -> app.
+# Layers link one way only: core -> model -> material -> element, contact -> solver -> io -> app.
 add_library(crumple_core INTERFACE)
 target_include_directories(crumple_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(crumple_core INTERFACE cxx_std_20)
@@ -8,15 +8,16 @@ add_library(crumple_model model/curve.cpp model/structured_block.cpp)
 target_link_libraries(crumple_model PUBLIC crumple::core)
 add_library(crumple::model ALIAS crumple_model)
 
-file(GLOB element_sources CONFIGURE_DEPENDS element/*.cpp)
-add_library(crumple_element ${element_sources})
-target_link_libraries(crumple_element PUBLIC crumple::core)
-add_library(crumple::element ALIAS crumple_element)
-
 file(GLOB material_sources CONFIGURE_DEPENDS material/*.cpp)
 add_library(crumple_material ${material_sources})
 target_link_libraries(crumple_material PUBLIC crumple::core crumple::model)
 add_library(crumple::material ALIAS crumple_material)
+
+# Element kernels call the laws' batched updates: element -> material.
+file(GLOB element_sources CONFIGURE_DEPENDS element/*.cpp)
+add_library(crumple_element ${element_sources})
+target_link_libraries(crumple_element PUBLIC crumple::core crumple::material)
+add_library(crumple::element ALIAS crumple_element)
 
 file(GLOB contact_sources CONFIGURE_DEPENDS contact/*.cpp)
 add_library(crumple_contact ${contact_sources})

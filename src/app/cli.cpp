@@ -48,7 +48,7 @@ int do_check(const Options& o) {
   solver::Solver s(m, run_options(o));
   s.initialize();
   s.synchronize_velocities();
-  print_model_summary(stdout, s);
+  print_model_summary(stdout, m, s);
   return kNormal;
 }
 
@@ -63,7 +63,7 @@ int do_run(const Options& o) {
              s.mesh().num_nodes(), s.mesh().num_elements, s.end_time(), o.threads, o.contact_form);
   fmt::print("Output to {}\n", outdir.string());
   std::fflush(stdout);
-  Recorder recorder(s, outdir);
+  Recorder recorder(m, s, outdir);
   Progress progress(stdout, s.end_time());
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

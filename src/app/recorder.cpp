@@ -16,7 +16,7 @@ OutputIntervals OutputIntervals::from(const model::Model& m) {
   return o;
 }
 
-bool Recorder::Schedule::due(double t, bool last) {
+bool Recorder::Schedule::due(double& next, double t, bool last) const {
   if (interval <= 0.0) return last;
   const bool now = t >= next * (1.0 - 1e-12) || last;
   if (t >= next * (1.0 - 1e-12))
@@ -24,12 +24,16 @@ bool Recorder::Schedule::due(double t, bool last) {
   return now;
 }
 
+bool Recorder::due(const Schedule& s, double t, bool last) {
+  return s.due(solver_.mutable_state().output_next[s.slot], t, last);
+}
+
 namespace {
 
-io::ExodusMesh exodus_mesh(const solver::Solver& s) {
+io::ExodusMesh exodus_mesh(const model::Model& m, const solver::Solver& s) {
   const solver::Mesh& mesh = s.mesh();
   io::ExodusMesh em;
-  em.title = s.model().title.empty() ? s.model().deck_file : s.model().title;
+  em.title = m.title.empty() ? m.deck_file : m.title;
   em.node_ids.assign(mesh.node_id.begin(), mesh.node_id.end());
   em.x = mesh.x0;
   em.y = mesh.y0;
@@ -46,7 +50,7 @@ io::ExodusMesh exodus_mesh(const solver::Solver& s) {
 }
 
 const std::vector<std::string> kGlobalVars = {
-    "kinetic_energy", "internal_energy", "hourglass_energy", "contact_energy",
+    "kinetic_energy", "internal_energy", "hourglass_energy", "contact_energy", "rigidwall_energy",
     "external_work",  "total_energy",    "energy_ratio",     "time_step"};
 const std::vector<std::string> kNodalVars = {
     "displacement_x", "displacement_y",  "displacement_z",  "velocity_x",
@@ -58,21 +62,28 @@ const std::vector<std::string> kElementVars = {"stress_xx", "stress_yy", "stress
 
 } // namespace
 
-Recorder::Recorder(const solver::Solver& s, const std::filesystem::path& outdir)
-    : files_(outdir), intervals_(OutputIntervals::from(s.model())) {
-  d3plot_.interval = intervals_.d3plot;
-  glstat_sched_.interval = intervals_.glstat;
-  nodout_sched_.interval = intervals_.nodout;
-  rwforc_sched_.interval = intervals_.rwforc;
-  rcforc_sched_.interval = intervals_.rcforc;
-  sleout_sched_.interval = intervals_.sleout;
-  exodus_ = std::make_unique<io::ExodusWriter>(files_.partial("results.e").string(), exodus_mesh(s),
-                                               kGlobalVars, kNodalVars, kElementVars);
+Recorder::Recorder(const model::Model& m, solver::Solver& s, const std::filesystem::path& outdir)
+    : solver_(s), files_(outdir), intervals_(OutputIntervals::from(m)) {
+  Schedule* schedules[] = {&d3plot_,       &glstat_sched_, &nodout_sched_,
+                           &rwforc_sched_, &rcforc_sched_, &sleout_sched_};
+  const double intervals[] = {intervals_.d3plot, intervals_.glstat, intervals_.nodout,
+                              intervals_.rwforc, intervals_.rcforc, intervals_.sleout};
+  auto& next = s.mutable_state().output_next;
+  if (next.size() != std::size(schedules)) next.assign(std::size(schedules), 0.0);
+  for (std::size_t k = 0; k < std::size(schedules); ++k) {
+    schedules[k]->interval = intervals[k];
+    schedules[k]->slot = k;
+  }
+  const auto& s_ = s;
+  exodus_ =
+      std::make_unique<io::ExodusWriter>(files_.partial("results.e").string(), exodus_mesh(m, s_),
+                                         kGlobalVars, kNodalVars, kElementVars);
   glstat_ = std::make_unique<io::CsvWriter>(
       files_.partial("glstat.csv").string(),
       std::vector<std::string>{"time", "cycle", "dt", "kinetic", "internal", "hourglass", "contact",
-                               "external_work", "total", "energy_ratio", "contact_stored",
-                               "friction"});
+                               "rigidwall", "external_work", "total", "energy_ratio",
+                               "contact_stored", "friction", "damping", "released",
+                               "contact_work"});
   if (!s.setup().history_nodes.empty())
     nodout_ = std::make_unique<io::CsvWriter>(
         files_.partial("nodout.csv").string(),
@@ -87,7 +98,7 @@ Recorder::Recorder(const solver::Solver& s, const std::filesystem::path& outdir)
         std::vector<std::string>{"time", "interface", "fx", "fy", "fz"});
     sleout_ = std::make_unique<io::CsvWriter>(
         files_.partial("sleout.csv").string(),
-        std::vector<std::string>{"time", "interface", "stored", "friction"});
+        std::vector<std::string>{"time", "interface", "stored", "friction", "damping", "released"});
   }
 }
 
@@ -97,10 +108,10 @@ int Recorder::frames() const {
 
 void Recorder::observe(const solver::Solver& s, bool last) {
   const double t = s.state().time;
-  if (d3plot_.due(t, last) && t != last_frame_time_) write_frame(s);
-  if (glstat_sched_.due(t, last)) write_glstat(s);
+  if (due(d3plot_, t, last) && t != last_frame_time_) write_frame(s);
+  if (due(glstat_sched_, t, last)) write_glstat(s);
   const auto& n = s.state().nodes;
-  if (nodout_ && nodout_sched_.due(t, last)) {
+  if (nodout_ && due(nodout_sched_, t, last)) {
     for (solver::Index i : s.setup().history_nodes) {
       const double row[] = {t,       static_cast<double>(s.mesh().node_id[i]),
                             n.x[i],  n.y[i],
@@ -109,7 +120,7 @@ void Recorder::observe(const solver::Solver& s, bool last) {
       nodout_->write_row(row);
     }
   }
-  if (rwforc_ && rwforc_sched_.due(t, last)) {
+  if (rwforc_ && due(rwforc_sched_, t, last)) {
     for (std::size_t k = 0; k < s.walls().size(); ++k) {
       const Vec3& f = s.wall_forces()[k];
       const double row[] = {t, static_cast<double>(s.setup().walls[k].id), f[0], f[1], f[2]};
@@ -121,15 +132,19 @@ void Recorder::observe(const solver::Solver& s, bool last) {
 
 void Recorder::write_contacts(const solver::Solver& s, bool last) {
   const double t = s.state().time;
-  if (rcforc_ && rcforc_sched_.due(t, last))
+  if (rcforc_ && due(rcforc_sched_, t, last))
     for (const auto& c : s.contacts()) {
       const double row[] = {t, static_cast<double>(c.id), c.force[0], c.force[1], c.force[2]};
       rcforc_->write_row(row);
     }
-  if (sleout_ && sleout_sched_.due(t, last))
+  if (sleout_ && due(sleout_sched_, t, last))
     for (const auto& c : s.contacts()) {
-      const double row[] = {t, static_cast<double>(c.id), c.stored_energy(),
-                            c.friction_dissipation()};
+      const double row[] = {t,
+                            static_cast<double>(c.id),
+                            c.stored_energy(),
+                            c.friction_dissipation(),
+                            c.damping_dissipation(),
+                            c.released_energy()};
       sleout_->write_row(row);
     }
 }
@@ -137,8 +152,10 @@ void Recorder::write_contacts(const solver::Solver& s, bool last) {
 void Recorder::write_glstat(const solver::Solver& s) {
   const auto& st = s.state();
   const auto& e = st.energy;
-  // Energy held in the penalty springs and dissipated by friction, walls and interfaces.
-  double stored = 0.0, friction = 0.0;
+  // Energy held in the penalty springs and dissipated by friction and normal damping, walls
+  // and interfaces together, and released by pairs that ended compressed:
+  // contact + rigidwall = contact_stored + friction + damping + released.
+  double stored = 0.0, friction = 0.0, damping = 0.0, released = 0.0;
   for (const auto& w : s.walls()) {
     stored += w.stored_energy();
     friction += w.friction_dissipation();
@@ -146,13 +163,17 @@ void Recorder::write_glstat(const solver::Solver& s) {
   for (const auto& c : s.contacts()) {
     stored += c.stored_energy();
     friction += c.friction_dissipation();
+    damping += c.damping_dissipation();
+    released += c.released_energy();
   }
-  const double row[] = {st.time,    static_cast<double>(st.cycle),
-                        st.dt,      e.kinetic,
-                        e.internal, e.hourglass,
-                        e.contact,  e.external_work,
-                        e.total(),  e.ratio(),
-                        stored,     friction};
+  const double row[] = {st.time,         static_cast<double>(st.cycle),
+                        st.dt,           e.kinetic,
+                        e.internal,      e.hourglass,
+                        e.contact,       e.rigidwall,
+                        e.external_work, e.total(),
+                        e.ratio(),       stored,
+                        friction,        damping,
+                        released,        e.contact_work};
   glstat_->write_row(row);
 }
 
@@ -189,13 +210,15 @@ void Recorder::write_frame(const solver::Solver& s) {
   for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) {
     const auto& bs = st.blocks[bi];
     const std::size_t ne = mesh.blocks[bi].size();
+    const int eps_p = material::state_index(mesh.blocks[bi].law, "plastic_strain");
     std::vector<double> buf(kElementVars.size() * ne);
     for (std::size_t e = 0; e < ne; ++e) {
-      const Sym6& sg = bs.stress[e];
+      Sym6 sg;
+      for (int k = 0; k < 6; ++k) sg[k] = bs.stress.at(e, k);
       for (int k = 0; k < 6; ++k) buf[k * ne + e] = sg[k];
       buf[6 * ne + e] = von_mises(sg);
       buf[7 * ne + e] = -trace(sg) / 3.0;
-      buf[8 * ne + e] = bs.history[e].eps_p;
+      buf[8 * ne + e] = eps_p >= 0 ? bs.material.at(e, eps_p) : 0.0;
     }
     elem_store.push_back(std::move(buf));
     std::vector<std::span<const double>> spans;
@@ -204,7 +227,7 @@ void Recorder::write_frame(const solver::Solver& s) {
     element.push_back(std::move(spans));
   }
   const auto& e = st.energy;
-  const double global[] = {e.kinetic,       e.internal, e.hourglass, e.contact,
+  const double global[] = {e.kinetic,       e.internal, e.hourglass, e.contact, e.rigidwall,
                            e.external_work, e.total(),  e.ratio(),   st.dt};
   exodus_->write_step(st.time, global, nodal, element);
 }

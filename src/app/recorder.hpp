@@ -21,7 +21,9 @@ struct OutputIntervals {
 
 class Recorder {
 public:
-  Recorder(const solver::Solver& solver, const std::filesystem::path& outdir);
+  /// Opens the output files of `model` for the run of `solver`. The next output time of each
+  /// schedule lives in the solver's State (output_next), so that a restart resumes it.
+  Recorder(const model::Model& model, solver::Solver& solver, const std::filesystem::path& outdir);
   /// The solver's observer: writes whatever is due at the solver's current time.
   void observe(const solver::Solver& solver, bool last);
   /// Closes the files and, after a normal termination, gives them their final names.
@@ -30,10 +32,14 @@ public:
   int frames() const;
 
 private:
+  /// An output interval; its next time is output_next[slot] of the solver's State.
   struct Schedule {
-    double interval = 0, next = 0;
-    bool due(double t, bool last);
+    double interval = 0;
+    std::size_t slot = 0;
+    bool due(double& next, double t, bool last) const;
   };
+  bool due(const Schedule& s, double t, bool last);
+  solver::Solver& solver_;
   void write_frame(const solver::Solver& s);
   void write_glstat(const solver::Solver& s);
   void write_contacts(const solver::Solver& s, bool last);

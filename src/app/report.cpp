@@ -1,7 +1,5 @@
 #include "app/report.hpp"
 
-#include "element/hex8.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
@@ -17,8 +15,7 @@ std::string format_duration(double s) {
   return fmt::format("{}h{:02d}m", total / 3600, (total % 3600) / 60);
 }
 
-void print_model_summary(std::FILE* out, const solver::Solver& s) {
-  const auto& model = s.model();
+void print_model_summary(std::FILE* out, const model::Model& model, const solver::Solver& s) {
   const auto& mesh = s.mesh();
   fmt::print(out, "Deck      {}\n", model.deck_file);
   if (!model.title.empty()) fmt::print(out, "Title     {}\n", model.title);
@@ -29,18 +26,14 @@ void print_model_summary(std::FILE* out, const solver::Solver& s) {
   double total_mass = 0.0;
   for (const auto& b : mesh.blocks) {
     double m = 0.0;
-    const double rho = material::density(b.law);
-    for (std::size_t e = 0; e < b.size(); ++e) {
-      double x[8][3];
-      solver::reference_coordinates(mesh, b, e, x);
-      m += rho * element::hex8_volume(x);
-    }
+    const double rho = material::elastic_constants(b.law).rho;
+    for (std::size_t e = 0; e < b.size(); ++e) m += rho * solver::reference_volume(mesh, b, e);
     total_mass += m;
     const auto& part = model.parts.at(b.part_id);
     const auto& mat = model.materials.at(part.mid);
     fmt::print(out, "{:>8}  {:<24} {:>10} {:>14.6g}  {:<30} IHQ {} QH {}\n", b.part_id,
                b.name.substr(0, 24), b.size(), m, fmt::format("{} {}", mat.id, mat.keyword),
-               b.hourglass.ihq, b.hourglass.qh);
+               b.controls.hourglass.ihq, b.controls.hourglass.qh);
   }
   fmt::print(out, "{:>8}  {:<24} {:>10} {:>14.6g}\n", "", "total", mesh.num_elements, total_mass);
 
@@ -71,8 +64,8 @@ void print_model_summary(std::FILE* out, const solver::Solver& s) {
     fmt::print(out,
                "Rigid body {:<11} part {}: {} nodes, mass {:.6g}, centre ({:.6g}, {:.6g}, {:.6g}), "
                "velocity ({:.6g}, {:.6g}, {:.6g}){}\n",
-               b.part, b.part, b.nodes.size(), b.mass, b.com[0], b.com[1], b.com[2], b.v[0], b.v[1],
-               b.v[2], b.motions.empty() ? "" : ", prescribed motion");
+               b.part(), b.part(), b.node_count(), b.mass(), b.com()[0], b.com()[1], b.com()[2],
+               b.v()[0], b.v()[1], b.v()[2], b.body.motions.empty() ? "" : ", prescribed motion");
   for (const auto& c : s.contacts()) {
     const auto& ci = *std::find_if(model.contacts.begin(), model.contacts.end(),
                                    [&](const auto& x) { return x.id == c.id; });

@@ -10,7 +10,7 @@
 namespace crumple::app {
 
 /// Prints the model summary (`crumple check`) to `out`.
-void print_model_summary(std::FILE* out, const solver::Solver& solver);
+void print_model_summary(std::FILE* out, const model::Model& model, const solver::Solver& solver);
 
 /// Progress display: a line redrawn in place on a terminal, plain periodic lines otherwise.
 class Progress {

@@ -161,6 +161,32 @@ bool BucketSearch::count_entries(double h) {
   return true;
 }
 
+std::vector<double> BucketSearch::reference() const {
+  std::vector<double> r(3 * tracked_.size());
+  for (std::size_t i = 0; i < tracked_.size(); ++i) {
+    r[3 * i] = x0_[i];
+    r[3 * i + 1] = y0_[i];
+    r[3 * i + 2] = z0_[i];
+  }
+  return r;
+}
+
+void BucketSearch::resort(std::span<const double> reference, std::span<const Segment> segs,
+                          std::span<const std::int32_t> query_nodes, std::size_t sorts) {
+  if (sorts_ == 0 || reference.size() != 3 * tracked_.size())
+    throw std::logic_error("BucketSearch::resort: not the reference of this search");
+  std::int32_t max_node = -1;
+  for (const std::int32_t v : tracked_) max_node = std::max(max_node, v);
+  std::vector<double> x(max_node + 1, 0.0), y(max_node + 1, 0.0), z(max_node + 1, 0.0);
+  for (std::size_t i = 0; i < tracked_.size(); ++i) {
+    x[tracked_[i]] = reference[3 * i];
+    y[tracked_[i]] = reference[3 * i + 1];
+    z[tracked_[i]] = reference[3 * i + 2];
+  }
+  sort(NodalPositions{x, y, z}, segs, query_nodes);
+  sorts_ = sorts;
+}
+
 void BucketSearch::sort(const NodalPositions& p, std::span<const Segment> segs,
                         std::span<const std::int32_t> query_nodes) {
   ++sorts_;

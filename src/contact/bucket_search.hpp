@@ -46,6 +46,14 @@ public:
   }
 
   std::size_t sorts() const { return sorts_; }
+  /// Positions (x, y, z) of the watched nodes at the last sort: with segs and query_nodes they
+  /// determine the grid and the candidates, so they are the search's part of a restart.
+  std::vector<double> reference() const;
+  /// Rebuilds the grid that a sort at `reference` (from reference() of a search over the same
+  /// segments and query nodes) made, and takes its count of sorts. The search must have been
+  /// sorted once already (it knows its watched nodes).
+  void resort(std::span<const double> reference, std::span<const Segment> segs,
+              std::span<const std::int32_t> query_nodes, std::size_t sorts);
   double margin() const { return margin_; }
   /// Grid of the last sort: cell edge length, cells allocated (in the occupied blocks) and
   /// (cell, segment) entries.

@@ -36,9 +36,26 @@ NodeToSurface::NodeToSurface(std::vector<std::int32_t> slaves, std::vector<Segme
     : slaves_(std::move(slaves)), segments_(std::move(segments)),
       neighbours_(segment_neighbours(segments_)), seg_k_(std::move(seg_stiffness)),
       soft_scale_(soft_scale), share_(share), friction_(friction), birth_(birth), death_(death),
-      search_(search_margin), pairs_(slaves_.size()), planes_(segments_.size()),
-      needed_(segments_.size(), 0), force_(slaves_.size()), friction_step_(slaves_.size(), 0.0),
-      excluded_(slaves_.size(), 0) {}
+      search_(search_margin), planes_(segments_.size()), needed_(segments_.size(), 0),
+      force_(slaves_.size()), energy_step_(slaves_.size()) {}
+
+NodeToSurface::State NodeToSurface::initial_state() const {
+  State st;
+  st.pairs.assign(slaves_.size(), Pair{});
+  st.excluded.assign(slaves_.size(), 0);
+  return st;
+}
+
+void NodeToSurface::update_search(const NodalPositions& pos) {
+  State& st = *st_;
+  if (search_.sorts() != st.search_sorts)
+    search_.resort(st.search_reference, segments_, slaves_, st.search_sorts);
+  if (search_.needs_sort(pos)) {
+    search_.sort(pos, segments_, slaves_);
+    st.search_reference = search_.reference();
+    st.search_sorts = search_.sorts();
+  }
+}
 
 SegmentPoints NodeToSurface::points(const NodalView& v, std::int32_t s) const {
   SegmentPoints p;
@@ -207,21 +224,24 @@ bool NodeToSurface::track(const NodalView& view, std::size_t k, Pair& p, const V
 }
 
 void NodeToSurface::relax_kept_depth(const NodalView& view, std::size_t k, const Vec3& x) {
-  const std::int32_t s = kept_segment_[k];
+  auto& kept = st_->kept_depth;
+  const std::int32_t s = st_->kept_segment[k];
   const Projection pr = project_on_segment(points(view, s), x);
   // Off the segment it started behind: the node has slid away, the offset ends.
-  kept_depth_[k] = pr.inside(0.2) ? std::clamp(-pr.gap, 0.0, kept_depth_[k]) : 0.0;
+  kept[k] = pr.inside(0.2) ? std::clamp(-pr.gap, 0.0, kept[k]) : 0.0;
 }
 
 Vec3 NodeToSurface::pair_force(const NodalView& view, std::size_t k, double dt, ContactForm form,
-                               double& friction) {
-  friction = 0.0;
+                               StepEnergy& e) {
+  e = {};
   const std::int32_t i = slaves_[k];
-  Pair& p = pairs_[k];
+  Pair& p = st_->pairs[k];
+  char& excluded = st_->excluded[k];
   const Vec3 x = {view.x[i], view.y[i], view.z[i]};
   const Vec3 v = {view.vx[i], view.vy[i], view.vz[i]};
   // A kept initial penetration (IGNORE) relaxes while the node is not pressed into its surface.
-  if (!kept_depth_.empty() && kept_depth_[k] > 0.0 && p.segment < 0) relax_kept_depth(view, k, x);
+  if (!st_->kept_depth.empty() && st_->kept_depth[k] > 0.0 && p.segment < 0)
+    relax_kept_depth(view, k, x);
   Projection proj;
   if (form == ContactForm::Geometric) {
     // The classic penalty: the nearest segment and the gap from the positions, every cycle,
@@ -239,7 +259,8 @@ Vec3 NodeToSurface::pair_force(const NodalView& view, std::size_t k, double dt, 
       best = s;
       proj = q;
     }
-    if (best < 0 || proj.gap >= 0.0 || (excluded_[k] && p.segment < 0)) {
+    if (best < 0 || proj.gap >= 0.0 || (excluded && p.segment < 0)) {
+      if (p.segment >= 0 && best < 0) e.released = 0.5 * p.k * p.delta * p.delta;
       p = Pair{};
       return {};
     }
@@ -286,14 +307,14 @@ Vec3 NodeToSurface::pair_force(const NodalView& view, std::size_t k, double dt, 
       proj = now;
     }
     if (p.segment < 0) {
-      if (excluded_[k]) {
+      if (excluded) {
         // A node that started behind a segment takes part once it is in front of all of them.
         bool behind = false;
         for (const auto s : cands) {
           const Projection q = project(points(view, s), x, k, s);
           if (q.inside() && q.gap < 0.0) behind = true;
         }
-        if (!behind) excluded_[k] = 0;
+        if (!behind) excluded = 0;
       }
       return {};
     }
@@ -301,6 +322,9 @@ Vec3 NodeToSurface::pair_force(const NodalView& view, std::size_t k, double dt, 
     start(p, view, i, dt);
   } else {
     if (!track(view, k, p, x, proj)) {
+      // The node has left the surface while compressed (off a convex edge): the penalty
+      // energy it held is not given back to the structure.
+      e.released = 0.5 * p.k * p.delta * p.delta;
       p = Pair{};
       return {};
     }
@@ -319,28 +343,34 @@ Vec3 NodeToSurface::pair_force(const NodalView& view, std::size_t k, double dt, 
   const bool relative = friction_.active() || p.c > 0.0;
   const Vec3 vrel = relative ? v - master_velocity(view, p.segment, p.xi, p.eta) : Vec3{};
   if (p.c > 0.0) {
-    // Normal damping (VDC) on the approach rate; compressive only, so a separating pair
-    // loses its force before its penetration is gone, never pulls.
-    fn += std::max(-fn, -p.c * dot(vrel, n));
+    // Normal damping (VDC) on the approach rate w = -v_rel.n; compressive only, so a separating
+    // pair loses its force before its penetration is gone, never pulls. It dissipates
+    // f_d w dt >= 0.
+    const double w = -dot(vrel, n);
+    const double fd = std::max(-fn, p.c * w);
+    fn += fd;
+    e.damping = fd * w * dt;
   }
   Vec3 f = fn * n;
   if (friction_.active()) {
     const double mu = friction_.mu(norm(vrel - dot(vrel, n) * n));
-    friction = coulomb_return_map(p.ft, n, vrel, p.k, dt, mu, fn);
+    e.friction = coulomb_return_map(p.ft, n, vrel, p.k, dt, mu, fn);
     f = f + p.ft;
   }
   return f;
 }
 
-Vec3 NodeToSurface::apply(const NodalView& view, double t, double dt, ContactForm form,
+Vec3 NodeToSurface::apply(State& st, const NodalView& view, double t, double dt, ContactForm form,
                           const ChunkRunner& run) {
+  st_ = &st;
+  auto& pairs = st.pairs;
   Vec3 total{};
   if (t < birth_ || t > death_ || dt <= 0.0) {
-    for (auto& p : pairs_) p = Pair{};
+    for (auto& p : pairs) p = Pair{};
     return total;
   }
   const NodalPositions pos{view.x, view.y, view.z};
-  if (search_.needs_sort(pos)) search_.sort(pos, segments_, slaves_);
+  update_search(pos);
 
   // The centre planes at t^{n+1} of the segments this step asks about (the candidates of the
   // slaves not in contact, for the onset test; of every slave for the geometric form), then
@@ -348,7 +378,7 @@ Vec3 NodeToSurface::apply(const NodalView& view, double t, double dt, ContactFor
   // the chunks can run on any threads.
   std::fill(needed_.begin(), needed_.end(), 0);
   for (std::size_t k = 0; k < slaves_.size(); ++k)
-    if (form == ContactForm::Geometric || pairs_[k].segment < 0)
+    if (form == ContactForm::Geometric || pairs[k].segment < 0)
       for (const auto s : search_.candidates(k)) needed_[s] = 1;
   const std::size_t seg_chunks = (segments_.size() + kChunk - 1) / kChunk;
   run(seg_chunks, [&](std::size_t c) {
@@ -360,13 +390,16 @@ Vec3 NodeToSurface::apply(const NodalView& view, double t, double dt, ContactFor
   run(chunks, [&](std::size_t c) {
     const std::size_t end = std::min(slaves_.size(), (c + 1) * kChunk);
     for (std::size_t k = c * kChunk; k < end; ++k)
-      force_[k] = pair_force(view, k, dt, form, friction_step_[k]);
+      force_[k] = pair_force(view, k, dt, form, energy_step_[k]);
   });
 
   // Scatter in slave order (the same sums for any number of threads): F on the slave along +n,
   // minus it on the master nodes with weights N_J.
   for (std::size_t k = 0; k < slaves_.size(); ++k) {
-    const Pair& p = pairs_[k];
+    const Pair& p = pairs[k];
+    st.friction_work += energy_step_[k].friction;
+    st.damping_work += energy_step_[k].damping;
+    st.released_work += energy_step_[k].released;
     if (p.segment < 0) continue;
     const Vec3& f = force_[k];
     const std::int32_t i = slaves_[k];
@@ -381,21 +414,20 @@ Vec3 NodeToSurface::apply(const NodalView& view, double t, double dt, ContactFor
       view.fz[j] -= w[a] * f[2];
     }
     total = total + f;
-    friction_work_ += friction_step_[k];
   }
   return total;
 }
 
-double NodeToSurface::stored_energy() const {
+double NodeToSurface::stored_energy(const State& st) {
   double e = 0.0;
-  for (const auto& p : pairs_)
+  for (const auto& p : st.pairs)
     if (p.segment >= 0) e += 0.5 * p.k * p.delta * p.delta;
   return e;
 }
 
-std::size_t NodeToSurface::active_count() const {
-  return static_cast<std::size_t>(
-      std::count_if(pairs_.begin(), pairs_.end(), [](const Pair& p) { return p.segment >= 0; }));
+std::size_t NodeToSurface::active_count(const State& st) {
+  return static_cast<std::size_t>(std::count_if(st.pairs.begin(), st.pairs.end(),
+                                                [](const Pair& p) { return p.segment >= 0; }));
 }
 
 } // namespace crumple::contact

@@ -44,6 +44,40 @@ struct MovablePositions {
 
 class NodeToSurface {
 public:
+  /// A slave node's contact pair.
+  struct Pair {
+    std::int32_t segment = -1; ///< master segment, -1 when not in contact
+    double xi = 0, eta = 0;
+    double delta = 0.0; ///< penetration history
+    double k = 0.0;
+    double c = 0.0; ///< normal damping coefficient (VDC), 0 without
+    Vec3 ft{};
+    friend bool operator==(const Pair&, const Pair&) = default;
+  };
+  /// Everything of this interface side that evolves: the pair of each slave (indexed like
+  /// slaves()), the initial-penetration bookkeeping, the dissipated energies and the search's
+  /// reference positions. The solver keeps it in its State; this object holds the immutable
+  /// surfaces and the search grid, a cache rebuilt from `search_reference` when it does not
+  /// match.
+  struct State {
+    std::vector<Pair> pairs;
+    std::vector<char> excluded; ///< started behind a segment
+    /// IGNORE: each slave's kept initial depth and the segment it was behind (empty: none kept).
+    std::vector<double> kept_depth;
+    std::vector<std::int32_t> kept_segment;
+    double friction_work = 0.0; ///< friction dissipation so far
+    double damping_work = 0.0;  ///< normal damping (VDC) dissipation so far
+    /// Penalty energy of pairs that ended while compressed (a node leaving the surface over a
+    /// convex edge, or the geometric form losing its segment): taken from the structure and
+    /// not given back, a loss of the penalty method reported on its own.
+    double released_work = 0.0;
+    std::vector<double> search_reference;
+    std::size_t search_sorts = 0;
+    friend bool operator==(const State&, const State&) = default;
+  };
+  /// The state of a side that has not started: no pairs.
+  State initial_state() const;
+
   /// seg_stiffness: penalty stiffness of each master segment (force per length, SOFT 0);
   /// soft_scale: SOFSCL for SOFT 1 (k at least SOFSCL m_s / dt^2), 0 for SOFT 0.
   /// share: the fraction of the stiffness this side takes; the two sides of a symmetric
@@ -61,13 +95,14 @@ public:
   /// until the surface is back where it belongs. Never pushed out by force, so an initial
   /// penetration cannot explode.
   template <class Movable>
-  InitialPenetrations check_initial(const MovablePositions& p, Movable movable, bool keep = false);
+  InitialPenetrations check_initial(State& st, const MovablePositions& p, Movable movable,
+                                    bool keep = false);
 
   /// Adds this interface's forces for the step just taken (x^{n+1}, v^{n+1/2}, dt = dt^{n+1/2})
   /// at t = t^{n+1}. Returns the resultant force on the slave side.
   /// `run` runs the chunks of the per-slave loop (any order, any threads: the result is the
   /// same); by default in order on this thread.
-  Vec3 apply(const NodalView& view, double t, double dt, ContactForm form,
+  Vec3 apply(State& st, const NodalView& view, double t, double dt, ContactForm form,
              const ChunkRunner& run = run_in_order);
 
   /// Contact thicknesses (THEORY.md section 5: a shell surface carries half its thickness on
@@ -80,9 +115,8 @@ public:
   /// Normal viscous damping, the fraction of critical (VDC / 100); 0 (the default) for none.
   void set_normal_damping(double fraction) { damping_ = fraction; }
 
-  double stored_energy() const;
-  double friction_dissipation() const { return friction_work_; }
-  std::size_t active_count() const;
+  static double stored_energy(const State& st);
+  static std::size_t active_count(const State& st);
   const std::vector<std::int32_t>& slaves() const { return slaves_; }
   const std::vector<Segment>& segments() const { return segments_; }
   const BucketSearch& search() const { return search_; }
@@ -97,22 +131,17 @@ public:
 private:
   /// Slave k's nearest segment behind which it lies at t = 0: (segment, projection), or -1.
   std::int32_t initial_penetration(const NodalPositions& p, std::size_t k, Projection& pr);
-  struct Pair {
-    std::int32_t segment = -1; ///< master segment, -1 when not in contact
-    double xi = 0, eta = 0;
-    double delta = 0.0; ///< penetration history
-    double k = 0.0;
-    double c = 0.0; ///< normal damping coefficient (VDC), 0 without
-    Vec3 ft{};
-  };
   /// Sets the stiffness and damping of pair p, just started on its segment.
   void start(Pair& p, const NodalView& view, std::int32_t i, double dt) const;
   /// Segment s's centre plane at t^{n+1}, for the onset test's rejections.
   SegmentPlane plane(const NodalView& view, std::int32_t s) const;
+  /// A slave's energy terms of one step.
+  struct StepEnergy {
+    double friction = 0.0, damping = 0.0, released = 0.0;
+  };
   /// Updates slave k's pair for the step and returns its force on the slave (zero without a
-  /// pair); `friction` is the step's frictional dissipation. Writes only pair k.
-  Vec3 pair_force(const NodalView& view, std::size_t k, double dt, ContactForm form,
-                  double& friction);
+  /// pair), with the step's dissipations in `e`. Writes only pair k.
+  Vec3 pair_force(const NodalView& view, std::size_t k, double dt, ContactForm form, StepEnergy& e);
   SegmentPoints points(const NodalView& v, std::int32_t s) const;
   SegmentPoints old_points(const NodalView& v, std::int32_t s, double dt) const;
   Vec3 master_velocity(const NodalView& v, std::int32_t s, double xi, double eta) const;
@@ -128,7 +157,7 @@ private:
   double offset(std::size_t k, std::int32_t s) const {
     return (slave_half_.empty() ? 0.0 : slave_half_[k]) +
            (segment_half_.empty() ? 0.0 : segment_half_[s]) -
-           (kept_depth_.empty() ? 0.0 : kept_depth_[k]);
+           (st_->kept_depth.empty() ? 0.0 : st_->kept_depth[k]);
   }
   /// For a node whose initial penetration is kept: the offset follows the node out, down to
   /// zero, while it is in front of its offset surface (IGNORE).
@@ -143,29 +172,31 @@ private:
   FrictionLaw friction_;
   double birth_, death_;
   BucketSearch search_;
-  std::vector<Pair> pairs_;
-  std::vector<SegmentPlane> planes_;  ///< at t^{n+1}, of the segments needed_ marks
-  std::vector<unsigned char> needed_; ///< segments whose plane this step asks for
-  std::vector<Vec3> force_;           ///< each slave's force of the step
-  std::vector<double> friction_step_; ///< each slave's frictional dissipation of the step
-  std::vector<char> excluded_;        ///< started behind a segment
+  /// The state being worked on, set by apply() and check_initial() for the duration of the call.
+  State* st_ = nullptr;
+  /// Makes the search grid that of the state's reference positions, and sorts again when a
+  /// node has moved too far since.
+  void update_search(const NodalPositions& pos);
+  std::vector<SegmentPlane> planes_;              ///< at t^{n+1}, of the segments needed_ marks
+  std::vector<unsigned char> needed_;             ///< segments whose plane this step asks for
+  std::vector<Vec3> force_;                       ///< each slave's force of the step
+  std::vector<StepEnergy> energy_step_;           ///< each slave's energy terms of the step
   std::vector<double> slave_half_, segment_half_; ///< half contact thicknesses, empty: zero
-  /// IGNORE: each slave's kept initial depth and the segment it was behind (empty: none kept).
-  std::vector<double> kept_depth_;
-  std::vector<std::int32_t> kept_segment_;
   std::vector<std::int64_t> owner_, own_elements_;
   std::vector<std::int32_t> own_offset_;
   bool own_element(std::size_t k, std::int32_t s) const;
-  double friction_work_ = 0.0;
   double damping_ = 0.0; ///< VDC / 100
 };
 
 template <class Movable>
-InitialPenetrations NodeToSurface::check_initial(const MovablePositions& p, Movable movable,
-                                                 bool keep) {
+InitialPenetrations NodeToSurface::check_initial(State& st, const MovablePositions& p,
+                                                 Movable movable, bool keep) {
+  st_ = &st;
   InitialPenetrations r;
   const NodalPositions pos{p.x, p.y, p.z};
   search_.sort(pos, segments_, slaves_);
+  st.search_reference = search_.reference();
+  st.search_sorts = search_.sorts();
   for (std::size_t k = 0; k < slaves_.size(); ++k) {
     Projection pr;
     const std::int32_t s = initial_penetration(pos, k, pr);
@@ -177,12 +208,12 @@ InitialPenetrations NodeToSurface::check_initial(const MovablePositions& p, Mova
       r.worst_node = i;
     }
     if (keep) {
-      if (kept_depth_.empty()) {
-        kept_depth_.assign(slaves_.size(), 0.0);
-        kept_segment_.assign(slaves_.size(), -1);
+      if (st.kept_depth.empty()) {
+        st.kept_depth.assign(slaves_.size(), 0.0);
+        st.kept_segment.assign(slaves_.size(), -1);
       }
-      kept_depth_[k] = -pr.gap;
-      kept_segment_[k] = s;
+      st.kept_depth[k] = -pr.gap;
+      st.kept_segment[k] = s;
       ++r.kept;
       continue;
     }
@@ -199,7 +230,7 @@ InitialPenetrations NodeToSurface::check_initial(const MovablePositions& p, Mova
       p.z[i] = pr.point[2];
       ++r.moved;
     } else {
-      excluded_[k] = 1;
+      st.excluded[k] = 1;
     }
   }
   return r;

@@ -104,12 +104,20 @@ double TimeCurve::eval(double time) const {
 
 RigidWallContact::RigidWallContact(Obstacle wall, WallParameters params,
                                    std::vector<std::int32_t> nodes, ObstacleMotion motion)
-    : wall_(wall), params_(params), nodes_(std::move(nodes)), motion_(std::move(motion)),
-      pairs_(nodes_.size()), wall_speed_(motion_.v0), wall_speed_prev_(motion_.v0) {
-  if (motion_.kind == ObstacleMotion::Kind::Free) v_ = motion_.v0 * wall_.normal;
+    : wall_(wall), params_(params), nodes_(std::move(nodes)), motion_(std::move(motion)) {}
+
+RigidWallContact::State RigidWallContact::initial_state() const {
+  State st;
+  st.pairs.assign(nodes_.size(), Pair{});
+  st.wall_speed = st.wall_speed_prev = motion_.v0;
+  if (motion_.kind == ObstacleMotion::Kind::Free) st.v = motion_.v0 * wall_.normal;
+  return st;
 }
 
-void RigidWallContact::advance(double t_next, double dt) {
+void RigidWallContact::advance(State& st, double t_next, double dt) const {
+  Vec3& u_ = st.u;
+  Vec3& u_old_ = st.u_old;
+  Vec3& v_ = st.v;
   u_old_ = u_;
   const double tl = t_next - motion_.birth;
   switch (motion_.kind) {
@@ -125,13 +133,18 @@ void RigidWallContact::advance(double t_next, double dt) {
     v_ = dt > 0.0 ? (1.0 / dt) * (u_ - u_old_) : Vec3{};
     return;
   case ObstacleMotion::Kind::Free:
-    v_ = wall_speed_ * wall_.normal;
+    v_ = st.wall_speed * wall_.normal;
     u_ = u_ + dt * v_;
     return;
   }
 }
 
-Vec3 RigidWallContact::apply(const NodalView& view, double t, double dt, ContactForm form) {
+Vec3 RigidWallContact::apply(State& st, const NodalView& view, double t, double dt,
+                             ContactForm form) const {
+  auto& pairs_ = st.pairs;
+  const Vec3& u_ = st.u;
+  const Vec3& u_old_ = st.u_old;
+  const Vec3& v_ = st.v;
   Vec3 total{};
   if (t < params_.birth || t > params_.death || dt <= 0.0) {
     for (auto& p : pairs_) p = Pair{};
@@ -180,7 +193,7 @@ Vec3 RigidWallContact::apply(const NodalView& view, double t, double dt, Contact
 
     if (params_.friction != 0.0) {
       // Coulomb return map (seed eqs. 4, 11-13), relative to the moving obstacle.
-      friction_work_ += coulomb_return_map(p.ft, n, v - v_, p.k, dt, params_.friction, fn);
+      st.friction_work += coulomb_return_map(p.ft, n, v - v_, p.k, dt, params_.friction, fn);
       f = f + p.ft;
     }
     view.fx[i] += f[0];
@@ -191,31 +204,31 @@ Vec3 RigidWallContact::apply(const NodalView& view, double t, double dt, Contact
   if (motion_.kind == ObstacleMotion::Kind::Free && motion_.mass > 0.0) {
     // The wall takes the reaction along its normal: M dv/dt = -F.n (leapfrog, as the nodes).
     // The force works on the interface over the wall's mean velocity of the two half steps.
-    const double before = wall_speed_;
-    wall_speed_ -= dt * dot(total, wall_.normal) / motion_.mass;
-    wall_speed_prev_ = before;
-    free_work_ = dot(total, wall_.normal) * 0.5 * (before + wall_speed_) * dt;
+    const double before = st.wall_speed;
+    st.wall_speed -= dt * dot(total, wall_.normal) / motion_.mass;
+    st.wall_speed_prev = before;
+    st.free_work = dot(total, wall_.normal) * 0.5 * (before + st.wall_speed) * dt;
   }
   return total;
 }
 
-double RigidWallContact::kinetic_energy() const {
+double RigidWallContact::kinetic_energy(const State& st) const {
   if (motion_.kind != ObstacleMotion::Kind::Free) return 0.0;
   // At the full step, between the two half-step speeds.
-  const double v = 0.5 * (wall_speed_prev_ + wall_speed_);
+  const double v = 0.5 * (st.wall_speed_prev + st.wall_speed);
   return 0.5 * motion_.mass * v * v;
 }
 
-double RigidWallContact::stored_energy() const {
+double RigidWallContact::stored_energy(const State& st) {
   double e = 0.0;
-  for (const auto& p : pairs_)
+  for (const auto& p : st.pairs)
     if (p.active) e += 0.5 * p.k * p.delta * p.delta;
   return e;
 }
 
-std::size_t RigidWallContact::active_count() const {
+std::size_t RigidWallContact::active_count(const State& st) {
   std::size_t c = 0;
-  for (const auto& p : pairs_) c += p.active ? 1 : 0;
+  for (const auto& p : st.pairs) c += p.active ? 1 : 0;
   return c;
 }
 

@@ -75,51 +75,55 @@ inline constexpr double wall_penalty_alpha = 0.5;
 
 class RigidWallContact {
 public:
-  RigidWallContact(Obstacle wall, WallParameters params, std::vector<std::int32_t> nodes,
-                   ObstacleMotion motion = {});
-
-  /// Moves the obstacle to t^{n+1} (call once per step before apply) for the step dt^{n+1/2}.
-  void advance(double t_next, double dt);
-
-  /// Adds the wall's forces on its nodes for the step just taken (x^{n+1}, v^{n+1/2},
-  /// dt = dt^{n+1/2}) at time t = t^{n+1}. Returns the total force on the structure.
-  Vec3 apply(const NodalView& view, double t, double dt, ContactForm form);
-
-  /// Penalty energy stored in the active pairs (1/2 k delta^2) and friction dissipated so far.
-  double stored_energy() const;
-  double friction_dissipation() const { return friction_work_; }
-  /// Kinetic energy of a wall with mass (0 otherwise).
-  double kinetic_energy() const;
-  std::size_t active_count() const;
-  const std::vector<std::int32_t>& nodes() const { return nodes_; }
-  const Obstacle& obstacle() const { return wall_; }
-  /// Current translation of the obstacle from its reference placement, and its velocity.
-  const Vec3& displacement() const { return u_; }
-  const Vec3& velocity() const { return v_; }
-  /// A wall with mass, moved by the contact forces.
-  bool free() const { return motion_.kind == ObstacleMotion::Kind::Free; }
-  /// Free: the work F . v_m dt of the last force evaluation on the interface.
-  double free_work() const { return free_work_; }
-
-private:
+  /// A node's pair with the obstacle.
   struct Pair {
     bool active = false;
     double delta = 0.0; ///< penetration history
     double k = 0.0;     ///< penalty stiffness, fixed at onset
     Vec3 ft{};          ///< tangential (friction) force, elastic-stick history
+    friend bool operator==(const Pair&, const Pair&) = default;
   };
+  /// Everything of the wall that evolves (the solver keeps it in its State): the pair of each
+  /// tracked node (indexed like nodes()), the obstacle's placement and motion, and the friction
+  /// dissipated so far.
+  struct State {
+    std::vector<Pair> pairs;
+    Vec3 u{}, u_old{}, v{};       ///< translation now and at the last step, velocity
+    double wall_speed = 0.0;      ///< Free: speed along the normal at the half step
+    double wall_speed_prev = 0.0; ///< Free: the one before
+    double free_work = 0.0;       ///< Free: work of the last force on the interface
+    double friction_work = 0.0;
+    friend bool operator==(const State&, const State&) = default;
+  };
+
+  RigidWallContact(Obstacle wall, WallParameters params, std::vector<std::int32_t> nodes,
+                   ObstacleMotion motion = {});
+  State initial_state() const;
+
+  /// Moves the obstacle to t^{n+1} (call once per step before apply) for the step dt^{n+1/2}.
+  void advance(State& st, double t_next, double dt) const;
+
+  /// Adds the wall's forces on its nodes for the step just taken (x^{n+1}, v^{n+1/2},
+  /// dt = dt^{n+1/2}) at time t = t^{n+1}. Returns the total force on the structure.
+  Vec3 apply(State& st, const NodalView& view, double t, double dt, ContactForm form) const;
+
+  /// Penalty energy stored in the active pairs (1/2 k delta^2).
+  static double stored_energy(const State& st);
+  /// Kinetic energy of a wall with mass (0 otherwise).
+  double kinetic_energy(const State& st) const;
+  static std::size_t active_count(const State& st);
+  const std::vector<std::int32_t>& nodes() const { return nodes_; }
+  const Obstacle& obstacle() const { return wall_; }
+  /// A wall with mass, moved by the contact forces.
+  bool free() const { return motion_.kind == ObstacleMotion::Kind::Free; }
+
+private:
   double distance(const Vec3& x, const Vec3& u, Vec3& n) const { return wall_.distance(x - u, n); }
 
   Obstacle wall_;
   WallParameters params_;
   std::vector<std::int32_t> nodes_;
   ObstacleMotion motion_;
-  std::vector<Pair> pairs_;
-  Vec3 u_{}, u_old_{}, v_{};
-  double wall_speed_ = 0.0;      ///< Free: speed along the normal at the half step
-  double wall_speed_prev_ = 0.0; ///< Free: the one before
-  double free_work_ = 0.0;       ///< Free: work of the last force on the interface
-  double friction_work_ = 0.0;
 };
 
 } // namespace crumple::contact

@@ -27,25 +27,23 @@ int reduce_face(std::array<std::int32_t, 4>& a) {
 
 } // namespace
 
-std::vector<Segment> exterior_faces(std::span<const std::int32_t> conn) {
-  assert(conn.size() % 8 == 0);
-  const std::size_t num_faces = conn.size() / 8 * hex_faces.size();
+std::vector<std::size_t> exterior_faces(std::span<const std::array<std::int32_t, 4>> faces,
+                                        std::vector<Segment>& segments) {
+  const std::size_t num_faces = faces.size();
   // A face is identified by its sorted distinct nodes (a triangle padded with the largest index),
   // so that two elements listing the same face in different orders or rotations find each other.
   struct FaceKey {
     std::array<std::int32_t, 4> key;
-    std::int64_t face; ///< element * 6 + local face; -1 for a dropped degenerate face
+    std::int64_t face; ///< position in faces
   };
   std::vector<FaceKey> keys;
   keys.reserve(num_faces);
-  std::vector<Segment> faces(num_faces);
+  std::vector<Segment> reduced(num_faces);
   for (std::size_t f = 0; f < num_faces; ++f) {
-    const std::size_t e = f / 6;
-    std::array<std::int32_t, 4> a{};
-    for (int i = 0; i < 4; ++i) a[i] = conn[8 * e + hex_faces[f % 6][i]];
+    std::array<std::int32_t, 4> a = faces[f];
     const int m = reduce_face(a);
     if (m == 0) continue;
-    faces[f].n = m == 3 ? std::array<std::int32_t, 4>{a[0], a[1], a[2], a[2]} : a;
+    reduced[f].n = m == 3 ? std::array<std::int32_t, 4>{a[0], a[1], a[2], a[2]} : a;
     if (m == 3) a[3] = std::numeric_limits<std::int32_t>::max();
     std::sort(a.begin(), a.end());
     keys.push_back({a, static_cast<std::int64_t>(f)});
@@ -60,10 +58,29 @@ std::vector<Segment> exterior_faces(std::span<const std::int32_t> conn) {
     if (j == i + 1) exterior[keys[i].face] = 1;
     i = j;
   }
-  std::vector<Segment> out;
+  std::vector<std::size_t> out;
+  segments.clear();
   for (std::size_t f = 0; f < num_faces; ++f)
-    if (exterior[f]) out.push_back(faces[f]);
+    if (exterior[f]) {
+      out.push_back(f);
+      segments.push_back(reduced[f]);
+    }
   return out;
+}
+
+std::vector<Segment> exterior_faces(std::span<const std::int32_t> conn) {
+  assert(conn.size() % 8 == 0);
+  std::vector<std::array<std::int32_t, 4>> faces;
+  faces.reserve(conn.size() / 8 * hex_faces.size());
+  for (std::size_t e = 0; e < conn.size() / 8; ++e)
+    for (const auto& f : hex_faces) {
+      std::array<std::int32_t, 4> a{};
+      for (int i = 0; i < 4; ++i) a[i] = conn[8 * e + f[i]];
+      faces.push_back(a);
+    }
+  std::vector<Segment> segments;
+  exterior_faces(faces, segments);
+  return segments;
 }
 
 std::vector<std::int32_t> surface_nodes(std::span<const Segment> segs) {

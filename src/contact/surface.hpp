@@ -30,6 +30,13 @@ inline constexpr std::array<std::array<int, 4>, 6> hex_faces = {{
     {3, 0, 4, 7},
 }};
 
+/// Of the given element faces (node indices, each oriented outward from its element), those that
+/// belong to exactly one element: their positions in `faces`, ascending, and in `segments` the
+/// segment of each. Degenerate faces (repeated nodes) become triangles or are dropped when they
+/// have fewer than 3 distinct nodes.
+std::vector<std::size_t> exterior_faces(std::span<const std::array<std::int32_t, 4>> faces,
+                                        std::vector<Segment>& segments);
+
 /// Exterior faces of hexahedra: faces that belong to exactly one element, oriented outward.
 /// `conn` holds 8 node indices per element (LS-DYNA order). Degenerate faces (repeated nodes)
 /// become triangles or are dropped when they have fewer than 3 distinct nodes. Output sorted by

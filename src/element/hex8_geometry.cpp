@@ -17,12 +17,19 @@ inline void volume_derivative(const double* p0, const double* p1, const double* 
   const double y0 = p0[1], y1 = p1[1], y2 = p2[1], y3 = p3[1], y4 = p4[1], y5 = p5[1];
   const double z0 = p0[2], z1 = p1[2], z2 = p2[2], z3 = p3[2], z4 = p4[2], z5 = p5[2];
   constexpr double twelfth = 1.0 / 12.0;
-  d[0] = twelfth * ((y1 + y2) * (z0 + z1) - (y0 + y1) * (z1 + z2) + (y0 + y4) * (z3 + z4) -
-                    (y3 + y4) * (z0 + z4) - (y2 + y5) * (z3 + z5) + (y3 + y5) * (z2 + z5));
-  d[1] = twelfth * (-(x1 + x2) * (z0 + z1) + (x0 + x1) * (z1 + z2) - (x0 + x4) * (z3 + z4) +
-                    (x3 + x4) * (z0 + z4) + (x2 + x5) * (z3 + z5) - (x3 + x5) * (z2 + z5));
-  d[2] = twelfth * (-(y1 + y2) * (x0 + x1) + (y0 + y1) * (x1 + x2) - (y0 + y4) * (x3 + x4) +
-                    (y3 + y4) * (x0 + x4) + (y2 + y5) * (x3 + x5) - (y3 + y5) * (x2 + x5));
+  // Explicit fused multiply-adds: the rounding is the source's, on every machine and path
+  // (the build forbids the compiler's own contraction).
+  auto sum6 = [](double a0, double b0, double a1, double b1, double a2, double b2, double a3,
+                 double b3, double a4, double b4, double a5, double b5) {
+    return std::fma(a0, b0, std::fma(a1, b1, std::fma(a2, b2, 0.0))) +
+           std::fma(a3, b3, std::fma(a4, b4, a5 * b5));
+  };
+  d[0] = twelfth * sum6(y1 + y2, z0 + z1, -(y0 + y1), z1 + z2, y0 + y4, z3 + z4, -(y3 + y4),
+                        z0 + z4, -(y2 + y5), z3 + z5, y3 + y5, z2 + z5);
+  d[1] = twelfth * sum6(-(x1 + x2), z0 + z1, x0 + x1, z1 + z2, -(x0 + x4), z3 + z4, x3 + x4,
+                        z0 + z4, x2 + x5, z3 + z5, -(x3 + x5), z2 + z5);
+  d[2] = twelfth * sum6(-(y1 + y2), x0 + x1, y0 + y1, x1 + x2, -(y0 + y4), x3 + x4, y3 + y4,
+                        x0 + x4, y2 + y5, x3 + x5, -(y3 + y5), x2 + x5);
 }
 
 } // namespace
@@ -76,8 +83,9 @@ double hex8_max_face_area(const double x[8][3]) {
                  d1z = x[f[2]][2] - x[f[0]][2];
     const double d2x = x[f[3]][0] - x[f[1]][0], d2y = x[f[3]][1] - x[f[1]][1],
                  d2z = x[f[3]][2] - x[f[1]][2];
-    const double cx = d1y * d2z - d1z * d2y, cy = d1z * d2x - d1x * d2z, cz = d1x * d2y - d1y * d2x;
-    amax2 = std::max(amax2, cx * cx + cy * cy + cz * cz);
+    const double cx = std::fma(d1y, d2z, -d1z * d2y), cy = std::fma(d1z, d2x, -d1x * d2z),
+                 cz = std::fma(d1x, d2y, -d1y * d2x);
+    amax2 = std::max(amax2, std::fma(cx, cx, std::fma(cy, cy, cz * cz)));
   }
   return 0.5 * std::sqrt(amax2);
 }

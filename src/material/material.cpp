@@ -20,8 +20,34 @@ double Elastic::wave_speed() const {
   return std::sqrt((bulk + 4.0 * shear / 3.0) / rho);
 }
 
-double Elastic::step_wave_speed() const {
-  return std::sqrt(std::max(3.0 * bulk, bulk + 4.0 * shear / 3.0) / rho);
+void Elastic::update(const PointBatch& b) const {
+  // sigma^{n+1} = sigma_rot + dt (lambda tr(D) I + 2 G D)
+  const double g2 = 2.0 * shear * b.dt;
+  for (int l = 0; l < b.count; ++l) {
+    const double ltr = lambda * (b.d[0][l] + b.d[1][l] + b.d[2][l]) * b.dt;
+    for (int c = 0; c < 3; ++c) b.stress[c][l] = b.stress_n[c][l] + (ltr + g2 * b.d[c][l]);
+    for (int c = 3; c < 6; ++c) b.stress[c][l] = b.stress_n[c][l] + g2 * b.d[c][l];
+  }
+}
+
+namespace {
+constexpr StateVariable kIsotropicState[] = {{"plastic_strain"}};
+constexpr StateVariable kKinematicState[] = {
+    {"plastic_strain"},          {"back_stress_xx", 0, true}, {"back_stress_yy", 0, true},
+    {"back_stress_zz", 0, true}, {"back_stress_xy", 0, true}, {"back_stress_yz", 0, true},
+    {"back_stress_zx", 0, true}};
+} // namespace
+
+std::span<const StateVariable> J2Plasticity::state_variables() const {
+  if (kinematic()) return kKinematicState;
+  return kIsotropicState;
+}
+
+int state_index(const Law& law, std::string_view name) {
+  const auto vars = state_variables(law);
+  for (std::size_t k = 0; k < vars.size(); ++k)
+    if (vars[k].name == name) return static_cast<int>(k);
+  return -1;
 }
 
 void Elastic::update(const Sym6& d, double dt, Sym6& s, Sym6&, History&) const {
@@ -90,6 +116,25 @@ void J2Plasticity::update(const Sym6& d, double dt, Sym6& s, Sym6& back, History
     back[k] += kin * xi[k];
   }
   h.eps_p += de;
+}
+
+void J2Plasticity::update(const PointBatch& b) const {
+  const bool kin = kinematic();
+  for (int l = 0; l < b.count; ++l) {
+    Sym6 d, s, back{};
+    for (int c = 0; c < 6; ++c) {
+      d[c] = b.d[c][l];
+      s[c] = b.stress_n[c][l];
+    }
+    History h{b.state_n[l]};
+    if (kin)
+      for (int c = 0; c < 6; ++c) back[c] = b.state_n[(1 + c) * kLanes + l];
+    update(d, b.dt, s, back, h);
+    for (int c = 0; c < 6; ++c) b.stress[c][l] = s[c];
+    b.state[l] = h.eps_p;
+    if (kin)
+      for (int c = 0; c < 6; ++c) b.state[(1 + c) * kLanes + l] = back[c];
+  }
 }
 
 Mat3 hughes_winget_rotation(const Vec3& w, double dt) {

@@ -1,16 +1,44 @@
 #pragma once
 /// Rate-form, objective material laws (THEORY.md section 4). Each law maps the rotated stress at
-/// t^n and the rate of deformation D^{n+1/2} to the stress at t^{n+1}, with its history variables
-/// in and out. Laws see kinematics only, never the element.
+/// t^n and the rate of deformation D^{n+1/2} to the stress at t^{n+1}, with the state variables it
+/// declares in and out. Laws see kinematics only, never the element: the element bounds its own
+/// stable step from the moduli a law reports.
+///
+/// The element kernels call a law once per batch of up to kLanes integration points
+/// (`update(const PointBatch&)`); the per-point form is the batch's building block.
+#include "core/batch.hpp"
 #include "core/tensor.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <span>
+#include <string_view>
 #include <variant>
 #include <vector>
 
 namespace crumple::material {
 
-/// History of one integration point (unused fields stay zero for laws that do not need them).
+/// A state variable a law keeps per integration point. Tensors are six consecutive variables
+/// (Voigt order) marked `tensor`: the element rotates them with the stress (objective update).
+struct StateVariable {
+  std::string_view name;
+  double initial = 0.0;
+  bool tensor = false;
+};
+
+/// Up to kLanes integration points, component-major: component c of lane l at [c][l]. Lanes from
+/// `count` on are padding and must be left alone. State variables are [variable][lane].
+struct PointBatch {
+  int count = 0;
+  double dt = 0.0;
+  const double (*d)[kLanes] = nullptr;        ///< [6] rate of deformation D^{n+1/2}
+  const double (*stress_n)[kLanes] = nullptr; ///< [6] sigma^n rotated to t^{n+1}
+  double (*stress)[kLanes] = nullptr;         ///< [6] out: sigma^{n+1}
+  const double* state_n = nullptr;            ///< declared variables at t^n (tensors rotated)
+  double* state = nullptr;                    ///< out: at t^{n+1}
+};
+
+/// History of one integration point in the per-point form.
 struct History {
   double eps_p = 0.0; ///< effective plastic strain
 };
@@ -23,13 +51,9 @@ struct Elastic {
   static Elastic make(double rho, double young, double poisson);
   /// Dilatational wave speed sqrt((K + 4G/3)/rho).
   double wave_speed() const;
-  /// Speed that bounds the highest frequency of a one-point hexahedron whose nodes are free:
-  /// its strain modes have omega^2 = (4 / rho L^2) x (eigenvalue of C), the largest being 3K
-  /// (uniform dilatation), so omega_max = 2 sqrt(3K / rho) / L on a cube. LS-DYNA's
-  /// sqrt((K + 4G/3)/rho) is smaller by sqrt((1 - nu)/(1 + nu)) and lets a bar one element thick
-  /// blow up; the stable step uses max(3K, K + 4G/3).
-  double step_wave_speed() const;
+  std::span<const StateVariable> state_variables() const { return {}; }
   void update(const Sym6& d, double dt, Sym6& stress, Sym6& back, History& h) const;
+  void update(const PointBatch& b) const;
 };
 
 /// J2 plasticity, radial return (Wilkins 1964; Simo & Hughes, Computational Inelasticity, box 3.1)
@@ -46,13 +70,42 @@ struct J2Plasticity {
 
   bool kinematic() const { return curve_eps.empty() && beta < 1.0; }
   double wave_speed() const { return elastic.wave_speed(); }
-  double step_wave_speed() const { return elastic.step_wave_speed(); }
+  /// plastic_strain, then the back stress (six, a tensor) with kinematic hardening.
+  std::span<const StateVariable> state_variables() const;
   /// Yield stress and its slope at effective plastic strain eps_p (static, no rate factor).
   double yield_stress(double eps_p, double& slope) const;
   void update(const Sym6& d, double dt, Sym6& stress, Sym6& back, History& h) const;
+  void update(const PointBatch& b) const;
 };
 
 using Law = std::variant<Elastic, J2Plasticity>;
+
+/// The law's elastic constants (rho, E, nu, K, G), for wave speeds, stable steps and contact
+/// stiffness.
+inline const Elastic& elastic_constants(const Elastic& law) {
+  return law;
+}
+inline const Elastic& elastic_constants(const J2Plasticity& law) {
+  return law.elastic;
+}
+inline const Elastic& elastic_constants(const Law& law) {
+  if (const auto* j = std::get_if<J2Plasticity>(&law)) return j->elastic;
+  return std::get<Elastic>(law);
+}
+inline std::span<const StateVariable> state_variables(const Law& law) {
+  return std::visit([](const auto& m) { return m.state_variables(); }, law);
+}
+/// Index of the state variable `name`, or -1.
+int state_index(const Law& law, std::string_view name);
+
+/// Plane-stress adapter (sigma_zz = 0) for a law written in 3D: finds, lane by lane, the D_zz
+/// that makes sigma_zz^{n+1} vanish, by Newton steps with the elastic slope (lambda + 2G) dt,
+/// secant once two iterates exist; the given D_zz is the first guess and `d_zz` returns the
+/// answer (the thickness strain rate). Converged to 1e-12 of the stress, at most 30 steps.
+/// Shells call it for laws that have no plane-stress form of their own.
+template <class L>
+void plane_stress_update(const L& law, const Elastic& el, const PointBatch& b,
+                         double (&d_zz)[kLanes]);
 
 inline double density(const Law& law) {
   return std::visit(
@@ -72,5 +125,47 @@ void rotate_hughes_winget(const Vec3& w, double dt, Sym6& s);
 /// The Hughes-Winget incremental rotation itself, and R s R^T with it.
 Mat3 hughes_winget_rotation(const Vec3& w, double dt);
 void rotate(const Mat3& r, Sym6& s);
+
+template <class L>
+void plane_stress_update(const L& law, const Elastic& el, const PointBatch& b,
+                         double (&d_zz)[kLanes]) {
+  double d[6][kLanes];
+  for (int c = 0; c < 6; ++c)
+    for (int l = 0; l < kLanes; ++l) d[c][l] = b.d[c][l];
+  for (int l = 0; l < b.count; ++l) d[2][l] = d_zz[l];
+  PointBatch t = b;
+  t.d = d;
+  const double slope = (el.lambda + 2.0 * el.shear) * b.dt;
+  double prev_d[kLanes] = {}, prev_s[kLanes] = {};
+  bool done[kLanes] = {};
+  for (int it = 0;; ++it) {
+    law.update(t);
+    if (it == 30) break;
+    bool all = true;
+    for (int l = 0; l < b.count; ++l) {
+      if (done[l]) continue;
+      const double szz = t.stress[2][l];
+      double scale = 0.0;
+      for (int c = 0; c < 6; ++c) scale = std::max(scale, std::abs(t.stress[c][l]));
+      if (std::abs(szz) <= 1e-12 * scale || slope <= 0.0) {
+        done[l] = true;
+        continue;
+      }
+      all = false;
+      double k = slope;
+      if (it > 0 && szz != prev_s[l] && d[2][l] != prev_d[l])
+        k = (szz - prev_s[l]) / (d[2][l] - prev_d[l]);
+      if (!(k > 0.0)) k = slope;
+      prev_d[l] = d[2][l];
+      prev_s[l] = szz;
+      d[2][l] -= szz / k;
+    }
+    if (all) break;
+  }
+  for (int l = 0; l < b.count; ++l) {
+    d_zz[l] = d[2][l];
+    b.stress[2][l] = 0.0;
+  }
+}
 
 } // namespace crumple::material

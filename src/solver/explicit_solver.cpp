@@ -1,16 +1,19 @@
 #include "solver/explicit_solver.hpp"
 
+#include "element/hex8_forces.hpp"
 #include "solver/prescribed_motion.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <sstream>
 
 namespace crumple::solver {
 namespace {
 
-constexpr std::size_t kElementChunk = 2048;
+/// Element batches per work unit of the element pass (2048 elements), nodes per work unit of the
+/// corner sums: fixed, so that the work split does not depend on the thread count.
+constexpr std::size_t kBatchesPerChunk = 256;
+constexpr std::size_t kNodesPerChunk = 4096;
 
 std::string where(const State& s) {
   std::ostringstream o;
@@ -21,11 +24,11 @@ std::string where(const State& s) {
 } // namespace
 
 Solver::Solver(const model::Model& model, RunOptions options)
-    : model_(model), options_(options), setup_(build_setup(model)),
+    : options_(options), setup_(build_setup(model)),
       pool_(std::make_unique<ThreadPool>(std::max(1, options.threads))) {
   const Mesh& mesh = setup_.mesh;
   const std::size_t nn = mesh.num_nodes();
-  state_.nodes.resize(nn);
+  state_.nodes.resize(nn, mesh.rotations);
   auto& n = state_.nodes;
   n.x = mesh.x0;
   n.y = mesh.y0;
@@ -39,35 +42,39 @@ Solver::Solver(const model::Model& model, RunOptions options)
   rigid_ = setup_.rigid_bodies;
   rigid_node_.assign(nn, 0);
   for (auto& body : rigid_) {
-    body.initialize(n);
+    const RigidBody::State bs = body.initialize(n);
     for (auto i : body.nodes) {
       rigid_node_[i] = 1;
       // The body's own initial motion: v + omega x r at every node.
-      const Vec3 vi = body.v + cross(body.omega, Vec3{n.x[i], n.y[i], n.z[i]} - body.com);
+      const Vec3 vi = bs.v + cross(bs.omega, Vec3{n.x[i], n.y[i], n.z[i]} - bs.com);
       n.vx[i] = vi[0];
       n.vy[i] = vi[1];
       n.vz[i] = vi[2];
     }
+    state_.rigid_bodies.push_back(bs);
   }
 
   for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) {
-    const SolidBlock& b = mesh.blocks[bi];
-    BlockState bs;
-    bs.stress.assign(b.size(), Sym6{});
-    bs.history.assign(b.size(), material::History{});
-    if (const auto* j = std::get_if<material::J2Plasticity>(&b.law); j && j->kinematic())
-      bs.back.assign(b.size(), Sym6{});
-    if (b.hourglass.form() == HourglassForm::Stiffness) bs.hourglass.assign(b.size(), {});
-    state_.blocks.push_back(std::move(bs));
+    const ElementBlock& b = mesh.blocks[bi];
+    state_.blocks.push_back(element::make_element_state(b.type, b.law, b.controls, b.size()));
+    if (b.rigid) continue; // no element forces in rigid bodies
+    const std::size_t batches = batch_count(b.size());
+    for (std::size_t first = 0; first < batches; first += kBatchesPerChunk)
+      element_chunks_.push_back({bi, first, std::min(batches, first + kBatchesPerChunk)});
   }
-  color_chunks();
+  corners_ = CornerAssembly::build(mesh);
+  corner_force_.assign(3 * corners_.corners, 0.0);
 
-  for (const auto& w : setup_.walls) walls_.emplace_back(w.obstacle, w.params, w.nodes, w.motion);
-  wall_forces_.assign(walls_.size(), Vec3{});
+  for (const auto& w : setup_.walls) {
+    walls_.emplace_back(w.obstacle, w.params, w.nodes, w.motion);
+    state_.walls.push_back(walls_.back().initial_state());
+  }
+  state_.wall_forces.assign(walls_.size(), Vec3{});
   const contact::MovablePositions ref{n.x, n.y, n.z};
   for (const auto& cs : setup_.contacts) {
-    Contact c;
+    Interface c;
     c.id = cs.id;
+    std::vector<contact::NodeToSurface::State> sides;
     for (const auto& side : cs.sides) {
       c.sides.emplace_back(side.slaves, side.segments, side.segment_stiffness, cs.soft_scale,
                            cs.friction, cs.birth, cs.death, cs.search_margin,
@@ -75,8 +82,9 @@ Solver::Solver(const model::Model& model, RunOptions options)
       c.sides.back().set_normal_damping(cs.normal_damping);
       if (cs.kind == model::ContactInterface::Kind::SingleSurface)
         exclude_own_elements(c.sides.back(), side);
+      sides.push_back(c.sides.back().initial_state());
       const auto ip = c.sides.back().check_initial(
-          ref, [&](std::int32_t i) { return rigid_node_[i] == 0; }, cs.keep_initial);
+          sides.back(), ref, [&](std::int32_t i) { return rigid_node_[i] == 0; }, cs.keep_initial);
       c.initial.count += ip.count;
       c.initial.moved += ip.moved;
       c.initial.kept += ip.kept;
@@ -86,14 +94,16 @@ Solver::Solver(const model::Model& model, RunOptions options)
       }
     }
     contacts_.push_back(std::move(c));
+    state_.contacts.push_back(std::move(sides));
   }
+  state_.contact_forces.assign(contacts_.size(), Vec3{});
   // Nodes moved out of initial penetrations start there: the reference follows.
   setup_.mesh.x0 = n.x;
   setup_.mesh.y0 = n.y;
   setup_.mesh.z0 = n.z;
 
-  tssfac_ = model.timestep.tssfac > 0.0 ? model.timestep.tssfac : 0.9;
-  dt_min_factor_ = model.termination.dtmin > 0.0 ? model.termination.dtmin : options.dt_floor;
+  tssfac_ = setup_.timestep.tssfac > 0.0 ? setup_.timestep.tssfac : 0.9;
+  dt_min_factor_ = setup_.termination.dtmin > 0.0 ? setup_.termination.dtmin : options.dt_floor;
 }
 
 Solver::~Solver() = default;
@@ -113,35 +123,15 @@ void Solver::exclude_own_elements(contact::NodeToSurface& nts, const ContactSide
   std::vector<std::int32_t> fill(offset.begin(), offset.end() - 1);
   for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) {
     const auto& b = mesh.blocks[bi];
+    const auto npe = static_cast<std::size_t>(b.nodes_per_element());
     for (std::size_t k = 0; k < b.conn.size(); ++k) {
       const auto s = slave_of[b.conn[k]];
       if (s >= 0)
         elements[fill[s]++] =
-            (static_cast<std::int64_t>(bi) << 32) | static_cast<std::int64_t>(k / 8);
+            (static_cast<std::int64_t>(bi) << 32) | static_cast<std::int64_t>(k / npe);
     }
   }
   nts.exclude_own_elements(side.segment_owner, std::move(offset), std::move(elements));
-}
-
-void Solver::color_chunks() {
-  // Greedy colouring of the chunks in order: each takes the lowest colour that no earlier chunk
-  // sharing one of its nodes has.
-  const Mesh& mesh = setup_.mesh;
-  std::vector<std::uint64_t> used(mesh.num_nodes(), 0);
-  for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) {
-    const SolidBlock& b = mesh.blocks[bi];
-    if (b.rigid) continue; // no element forces in rigid bodies
-    for (std::size_t first = 0; first < b.size(); first += kElementChunk) {
-      const std::size_t last = std::min(b.size(), first + kElementChunk);
-      std::uint64_t taken = 0;
-      for (std::size_t k = 8 * first; k < 8 * last; ++k) taken |= used[b.conn[k]];
-      if (~taken == 0) throw RunError("more than 64 colours needed for the element chunks");
-      const int c = std::countr_one(taken);
-      for (std::size_t k = 8 * first; k < 8 * last; ++k) used[b.conn[k]] |= std::uint64_t{1} << c;
-      if (color_chunks_.size() <= static_cast<std::size_t>(c)) color_chunks_.resize(c + 1);
-      color_chunks_[c].push_back({bi, first, last});
-    }
-  }
 }
 
 void Solver::time_phase(Phase p, const std::function<void()>& fn) {
@@ -151,36 +141,62 @@ void Solver::time_phase(Phase p, const std::function<void()>& fn) {
 }
 
 void Solver::initialize() {
-  if (initialized_) return;
-  initialized_ = true;
+  if (state_.initialized) return;
   state_.dt = 0.0;
   compute_forces();
-  const double dt_user = model_.timestep.dtinit;
-  if (!std::isfinite(dt_next_)) {
+  auto& step = state_.step;
+  const double dt_user = setup_.timestep.dtinit;
+  if (!std::isfinite(step.dt_stable)) {
     // Only rigid parts: nothing bounds the step but the deck.
     if (dt_user <= 0.0)
-      throw InputError(model_.termination.pos, "DTINIT",
+      throw InputError(setup_.termination.pos, "DTINIT",
                        "no deformable element sets the time step: give *CONTROL_TIMESTEP DTINIT");
-    dt_next_ = dt_user / tssfac_;
+    step.dt_stable = dt_user / tssfac_;
   }
-  dt0_ = dt_user > 0.0 ? std::min(dt_user, tssfac_ * dt_next_) : tssfac_ * dt_next_;
-  state_.dt = dt0_;
+  step.dt0 = dt_user > 0.0 ? std::min(dt_user, tssfac_ * step.dt_stable) : tssfac_ * step.dt_stable;
+  state_.dt = step.dt0;
   state_.dt_prev = 0.0;
+  // v^0 with the velocity conditions applied: the prescribed velocities at t = 0 are part of
+  // the initial state (their kinetic energy is initial energy, not external work).
+  time_phase(kNodal, [&] { synchronize_velocities(); });
+  check_finite();
+  state_.energy.initial = state_.energy.total();
+  state_.initialized = true;
+}
+
+bool Solver::finished() const {
+  const std::int64_t c_end = setup_.termination.endcyc;
+  return state_.time >= end_time() * (1.0 - 1e-12) || (c_end > 0 && state_.cycle >= c_end);
+}
+
+void Solver::step() {
+  initialize();
+  auto& step = state_.step;
+  // Step size: the elements' stable step, landing exactly on ENDTIM.
+  state_.dt = std::min(tssfac_ * step.dt_stable, end_time() - state_.time);
+  if (setup_.timestep.dtinit > 0.0 && state_.cycle == 0) state_.dt = step.dt0;
+  if (tssfac_ * step.dt_stable < dt_min_factor_ * step.dt0) {
+    std::ostringstream o;
+    o << "time step " << tssfac_ * step.dt_stable << " fell below " << dt_min_factor_
+      << " x the initial step " << step.dt0 << ", governed by element " << step.governing.element
+      << " of part " << step.governing.part << ", at " << where(state_);
+    throw RunError(o.str());
+  }
+  // v^{n+1/2} = v^n + (dt^{n+1/2}/2) a^n;  x^{n+1} = x^n + dt^{n+1/2} v^{n+1/2}
+  time_phase(kNodal, [&] { advance_nodes(); });
+  // f^{n+1} at x^{n+1}: internal and hourglass, contact, external loads
+  compute_forces();
+  // a^{n+1} = M^-1 f^{n+1};  v^{n+1} = v^{n+1/2} + (dt^{n+1/2}/2) a^{n+1}   (with velocity BCs)
+  time_phase(kNodal, [&] { synchronize_velocities(); });
+  check_finite();
 }
 
 Termination Solver::run(const Observer& observer, const std::atomic<bool>* interrupt) {
   Termination result = Termination::Normal;
   try {
     initialize();
-    const double t_end = end_time();
-    const std::int64_t c_end = model_.termination.endcyc;
     for (;;) {
-      // a^n = M^-1 f^n;  v^n = v^{n-1/2} + (dt^{n-1/2}/2) a^n   (with velocity BCs)
-      time_phase(kNodal, [&] { synchronize_velocities(); });
-      check_finite();
-      if (state_.cycle == 0) state_.energy.initial = state_.energy.kinetic + state_.energy.internal;
-      const bool done =
-          state_.time >= t_end * (1.0 - 1e-12) || (c_end > 0 && state_.cycle >= c_end);
+      const bool done = finished();
       const bool stop = interrupt && interrupt->load();
       time_phase(kOutput, [&] { observer(*this, done || stop); });
       if (done) break;
@@ -188,20 +204,7 @@ Termination Solver::run(const Observer& observer, const std::atomic<bool>* inter
         result = Termination::Interrupted;
         break;
       }
-      // Step size: the elements' stable step, landing exactly on ENDTIM.
-      state_.dt = std::min(tssfac_ * dt_next_, t_end - state_.time);
-      if (model_.timestep.dtinit > 0.0 && state_.cycle == 0) state_.dt = dt0_;
-      if (tssfac_ * dt_next_ < dt_min_factor_ * dt0_) {
-        std::ostringstream o;
-        o << "time step " << tssfac_ * dt_next_ << " fell below " << dt_min_factor_
-          << " x the initial step " << dt0_ << ", governed by element " << governing_.element
-          << " of part " << governing_.part << ", at " << where(state_);
-        throw RunError(o.str());
-      }
-      // v^{n+1/2} = v^n + (dt^{n+1/2}/2) a^n;  x^{n+1} = x^n + dt^{n+1/2} v^{n+1/2}
-      time_phase(kNodal, [&] { advance_nodes(); });
-      // f^{n+1} at x^{n+1}: internal and hourglass, contact, external loads
-      compute_forces();
+      step();
     }
   } catch (const RunError& e) {
     error_ = e.what();
@@ -211,7 +214,7 @@ Termination Solver::run(const Observer& observer, const std::atomic<bool>* inter
   return result;
 }
 
-void Solver::kick(double h, double t_target, bool to_full_step) {
+double Solver::kick(double h, double t_target, bool to_full_step) {
   auto& n = state_.nodes;
   const std::size_t nn = n.x.size();
   // Free update v += h M^-1 f.
@@ -248,10 +251,10 @@ void Solver::kick(double h, double t_target, bool to_full_step) {
     work += 0.5 * m * (v_bc - v_free) * (v_before + v_bc);
     v[i] = v_bc;
   }
-  for (auto& body : rigid_)
-    work += body.kick(n, h, t_target, state_.time, to_full_step ? state_.dt_prev : state_.dt,
-                      to_full_step);
-  state_.energy.external_work += work;
+  for (std::size_t b = 0; b < rigid_.size(); ++b)
+    work += rigid_[b].kick(state_.rigid_bodies[b], n, h, t_target, state_.time,
+                           to_full_step ? state_.dt_prev : state_.dt, to_full_step);
+  return work;
 }
 
 void Solver::synchronize_velocities() {
@@ -267,20 +270,23 @@ void Solver::synchronize_velocities() {
     w_con += n.vx[i] * n.fcx[i] + n.vy[i] * n.fcy[i] + n.vz[i] * n.fcz[i];
   }
   en.external_work += h * w_ext;
-  en.contact -= h * w_con;
-  kick(h, state_.time, true);
+  en.contact_work -= h * w_con;
+  // At t = 0 (h = 0) the kick only applies the velocity conditions to the initial state.
+  const double w_bc = kick(h, state_.time, true);
+  if (state_.initialized) en.external_work += w_bc;
   double ke = 0.0;
   for (std::size_t i = 0; i < nn; ++i)
     ke += n.mass[i] * (n.vx[i] * n.vx[i] + n.vy[i] * n.vy[i] + n.vz[i] * n.vz[i]);
   en.kinetic = 0.5 * ke;
-  for (const auto& w : walls_) en.kinetic += w.kinetic_energy();
+  for (std::size_t k = 0; k < walls_.size(); ++k)
+    en.kinetic += walls_[k].kinetic_energy(state_.walls[k]);
 }
 
 void Solver::advance_nodes() {
   auto& n = state_.nodes;
   auto& en = state_.energy;
   const double dt = state_.dt;
-  kick(0.5 * dt, state_.time + 0.5 * dt, false);
+  en.external_work += kick(0.5 * dt, state_.time + 0.5 * dt, false);
   const std::size_t nn = n.x.size();
   // dW = dt^{n+1/2} v^{n+1/2} . f^n / 2, then x^{n+1} = x^n + dt v^{n+1/2}
   double w_ext = 0.0, w_con = 0.0;
@@ -293,9 +299,9 @@ void Solver::advance_nodes() {
     n.y[i] += dt * n.vy[i];
     n.z[i] += dt * n.vz[i];
   }
-  for (auto& body : rigid_) body.drift(n, dt);
+  for (std::size_t b = 0; b < rigid_.size(); ++b) rigid_[b].drift(state_.rigid_bodies[b], n, dt);
   en.external_work += 0.5 * dt * w_ext;
-  en.contact -= 0.5 * dt * w_con;
+  en.contact_work -= 0.5 * dt * w_con;
   state_.time += dt;
   state_.dt_prev = dt;
   ++state_.cycle;
@@ -311,26 +317,29 @@ void Solver::compute_element_forces() {
   const Mesh& mesh = setup_.mesh;
   auto& n = state_.nodes;
   const double dt = state_.dt_prev; // the step that led to x^{n+1}
-  std::fill(n.fix.begin(), n.fix.end(), 0.0);
-  std::fill(n.fiy.begin(), n.fiy.end(), 0.0);
-  std::fill(n.fiz.begin(), n.fiz.end(), 0.0);
-  // Colour by colour; within a colour the chunks run concurrently. Reductions are combined in
-  // chunk order, so the result does not depend on the thread count.
-  ElementReduction total;
-  std::size_t dt_block = 0, bad_block = 0;
-  std::vector<ElementReduction> partial;
-  for (const auto& chunks : color_chunks_) {
-    partial.assign(chunks.size(), ElementReduction{});
-    pool_->run(chunks.size(), [&](std::size_t c) {
-      const ElementChunk& ch = chunks[c];
-      partial[c] = compute_solid_forces(mesh.blocks[ch.block], state_.blocks[ch.block], n, dt,
-                                        ch.begin, ch.end, n.fix.data(), n.fiy.data(), n.fiz.data());
-    });
-    for (std::size_t c = 0; c < chunks.size(); ++c) {
-      if (partial[c].dt_min < total.dt_min) dt_block = chunks[c].block;
-      if (total.bad_element < 0 && partial[c].bad_element >= 0) bad_block = chunks[c].block;
-      total.merge(partial[c]);
+  const element::NodalFields fields{n.x.data(),  n.y.data(),  n.z.data(),
+                                    n.vx.data(), n.vy.data(), n.vz.data()};
+  // Element chunks on any thread, each writing its elements' corner forces; reductions are
+  // combined in chunk order, so the result does not depend on the thread count.
+  std::vector<element::ElementReduction> partial(element_chunks_.size());
+  pool_->run(element_chunks_.size(), [&](std::size_t c) {
+    const ElementChunk& ch = element_chunks_[c];
+    const ElementBlock& b = mesh.blocks[ch.block];
+    double* corner = corner_force_.data() + 3 * corners_.block_base[ch.block];
+    switch (b.type) {
+    case element::ElementType::Hex8:
+      partial[c] =
+          element::hex8_forces(b.law, b.controls, b.conn, b.size(), fields, dt, ch.batch_begin,
+                               ch.batch_end, state_.blocks[ch.block], corner);
+      break;
     }
+  });
+  element::ElementReduction total;
+  std::size_t dt_block = 0, bad_block = 0;
+  for (std::size_t c = 0; c < partial.size(); ++c) {
+    if (partial[c].dt_min < total.dt_min) dt_block = element_chunks_[c].block;
+    if (total.bad_element < 0 && partial[c].bad_element >= 0) bad_block = element_chunks_[c].block;
+    total.merge(partial[c]);
   }
   if (total.bad_element >= 0) {
     const auto& b = mesh.blocks[bad_block];
@@ -339,12 +348,31 @@ void Solver::compute_element_forces() {
       << b.element_id[total.bad_element] << " of part " << b.part_id << " at " << where(state_);
     throw RunError(o.str());
   }
+  // f_int_I = sum of node I's corner forces, in the canonical corner order.
+  const std::size_t nn = mesh.num_nodes();
+  pool_->run((nn + kNodesPerChunk - 1) / kNodesPerChunk, [&](std::size_t c) {
+    const std::size_t end = std::min(nn, (c + 1) * kNodesPerChunk);
+    const double* cf = corner_force_.data();
+    for (std::size_t i = c * kNodesPerChunk; i < end; ++i) {
+      double fx = 0.0, fy = 0.0, fz = 0.0;
+      for (std::int64_t k = corners_.offset[i]; k < corners_.offset[i + 1]; ++k) {
+        const double* f = cf + 3 * static_cast<std::size_t>(corners_.list[k]);
+        fx += f[0];
+        fy += f[1];
+        fz += f[2];
+      }
+      n.fix[i] = fx;
+      n.fiy[i] = fy;
+      n.fiz[i] = fz;
+    }
+  });
   state_.energy.internal += total.d_internal;
   state_.energy.hourglass += total.d_hourglass;
-  if (std::isfinite(total.dt_min) || dt0_ <= 0.0) dt_next_ = total.dt_min;
+  auto& step = state_.step;
+  if (std::isfinite(total.dt_min) || step.dt0 <= 0.0) step.dt_stable = total.dt_min;
   if (total.dt_element >= 0) {
     const auto& b = mesh.blocks[dt_block];
-    governing_ = {b.element_id[total.dt_element], b.part_id, total.dt_min};
+    step.governing = {b.element_id[total.dt_element], b.part_id, total.dt_min};
   }
 }
 
@@ -354,48 +382,95 @@ constexpr std::size_t kMinParallelChunks = 8;
 
 void Solver::compute_contact_forces() {
   auto& n = state_.nodes;
+  auto& en = state_.energy;
   if (walls_.empty() && contacts_.empty()) return; // f_contact stays zero
   std::fill(n.fcx.begin(), n.fcx.end(), 0.0);
   std::fill(n.fcy.begin(), n.fcy.end(), 0.0);
   std::fill(n.fcz.begin(), n.fcz.end(), 0.0);
   contact::NodalView view{n.x, n.y, n.z, n.vx, n.vy, n.vz, n.mass, n.fcx, n.fcy, n.fcz};
+  en.rigidwall = 0.0;
   for (std::size_t k = 0; k < walls_.size(); ++k) {
-    auto& w = walls_[k];
-    w.advance(state_.time, state_.dt_prev);
-    wall_forces_[k] = w.apply(view, state_.time, state_.dt_prev, options_.contact_form);
+    const auto& w = walls_[k];
+    auto& ws = state_.walls[k];
+    w.advance(ws, state_.time, state_.dt_prev);
+    const Vec3 f = w.apply(ws, view, state_.time, state_.dt_prev, options_.contact_form);
+    state_.wall_forces[k] = f;
     // A moving obstacle works on the interface, F . v_m dt: supplied by its driver (external
     // work) or, for a wall with mass, taken from its kinetic energy.
     if (w.free()) {
-      state_.energy.contact += w.free_work();
+      en.contact_work += ws.free_work;
     } else {
-      const double dw = dot(wall_forces_[k], w.velocity()) * state_.dt_prev;
-      state_.energy.contact += dw;
-      state_.energy.external_work += dw;
+      const double dw = dot(f, ws.v) * state_.dt_prev;
+      en.contact_work += dw;
+      en.external_work += dw;
     }
+    en.rigidwall += contact::RigidWallContact::stored_energy(ws) + ws.friction_work;
   }
-  for (auto& c : contacts_) {
+  en.contact = 0.0;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    auto& ci = contacts_[c];
     // Resultant on side A: its slaves' forces, and the reaction on its segments when it is the
     // master of the second side.
-    c.force = {};
-    for (std::size_t k = 0; k < c.sides.size(); ++k) {
+    Vec3 force{};
+    for (std::size_t k = 0; k < ci.sides.size(); ++k) {
+      auto& st = state_.contacts[c][k];
       // Threads only for interfaces with work enough to pay for waking them (a few thousand
       // slave nodes); the result is the same either way.
       const Vec3 f =
-          c.sides[k].apply(view, state_.time, state_.dt_prev, options_.contact_form,
-                           [this](std::size_t chunks, const std::function<void(std::size_t)>& fn) {
-                             if (chunks < kMinParallelChunks || pool_->size() == 1)
-                               contact::run_in_order(chunks, fn);
-                             else
-                               pool_->run(chunks, fn);
-                           });
-      c.force = k == 0 ? c.force + f : c.force - f;
+          ci.sides[k].apply(st, view, state_.time, state_.dt_prev, options_.contact_form,
+                            [this](std::size_t chunks, const std::function<void(std::size_t)>& fn) {
+                              if (chunks < kMinParallelChunks || pool_->size() == 1)
+                                contact::run_in_order(chunks, fn);
+                              else
+                                pool_->run(chunks, fn);
+                            });
+      force = k == 0 ? force + f : force - f;
+      en.contact += contact::NodeToSurface::stored_energy(st) + st.friction_work + st.damping_work +
+                    st.released_work;
+    }
+    state_.contact_forces[c] = force;
+  }
+}
+
+std::vector<Solver::Wall> Solver::walls() const {
+  std::vector<Wall> out;
+  for (std::size_t k = 0; k < walls_.size(); ++k) out.push_back({walls_[k], state_.walls[k]});
+  return out;
+}
+
+std::vector<Solver::Contact> Solver::contacts() const {
+  std::vector<Contact> out;
+  for (std::size_t c = 0; c < contacts_.size(); ++c)
+    out.push_back({contacts_[c].id, contacts_[c].sides, state_.contacts[c],
+                   state_.contact_forces[c], contacts_[c].initial});
+  return out;
+}
+
+std::vector<Solver::Body> Solver::rigid_bodies() const {
+  std::vector<Body> out;
+  for (std::size_t b = 0; b < rigid_.size(); ++b)
+    out.push_back({rigid_[b], state_.rigid_bodies[b]});
+  return out;
+}
+
+StateIds Solver::state_ids() const {
+  StateIds ids;
+  ids.node_id = setup_.mesh.node_id;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    auto& slaves = ids.slave_id.emplace_back();
+    auto& segments = ids.segment_id.emplace_back();
+    for (std::size_t k = 0; k < contacts_[c].sides.size(); ++k) {
+      auto& sl = slaves.emplace_back();
+      for (const auto i : contacts_[c].sides[k].slaves()) sl.push_back(setup_.mesh.node_id[i]);
+      segments.push_back(setup_.contacts[c].sides[k].segment_id);
     }
   }
+  return ids;
 }
 
 double Solver::Contact::stored_energy() const {
   double e = 0.0;
-  for (const auto& s : sides) e += s.stored_energy();
+  for (const auto& s : st) e += contact::NodeToSurface::stored_energy(s);
   return e;
 }
 
@@ -407,13 +482,25 @@ std::size_t Solver::Contact::slave_count() const {
 
 std::size_t Solver::Contact::active_count() const {
   std::size_t n = 0;
-  for (const auto& s : sides) n += s.active_count();
+  for (const auto& s : st) n += contact::NodeToSurface::active_count(s);
   return n;
 }
 
 double Solver::Contact::friction_dissipation() const {
   double e = 0.0;
-  for (const auto& s : sides) e += s.friction_dissipation();
+  for (const auto& s : st) e += s.friction_work;
+  return e;
+}
+
+double Solver::Contact::damping_dissipation() const {
+  double e = 0.0;
+  for (const auto& s : st) e += s.damping_work;
+  return e;
+}
+
+double Solver::Contact::released_energy() const {
+  double e = 0.0;
+  for (const auto& s : st) e += s.released_work;
   return e;
 }
 

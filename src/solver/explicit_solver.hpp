@@ -5,7 +5,6 @@
 #include "model/model.hpp"
 #include "solver/parallel.hpp"
 #include "solver/setup.hpp"
-#include "solver/solid_forces.hpp"
 #include "solver/state.hpp"
 
 #include <array>
@@ -36,14 +35,10 @@ struct PhaseTimes {
 };
 enum Phase { kElements = 0, kContact, kLoads, kNodal, kOutput };
 
-/// The element that governs the stable step.
-struct GoverningElement {
-  model::Id element = 0, part = 0;
-  double dt = 0.0;
-};
-
 class Solver {
 public:
+  /// Builds the problem from the model (copying what it needs: the solver keeps no reference to
+  /// the model) and the state at t = 0.
   Solver(const model::Model& model, RunOptions options);
   ~Solver();
 
@@ -56,40 +51,81 @@ public:
   /// observer has seen the last state.
   Termination run(const Observer& observer, const std::atomic<bool>* interrupt = nullptr);
 
-  /// Forces at t = 0 and the first stable step (run() calls it; exposed for `check`).
+  /// Forces at t = 0, the first stable step and the synchronized state at t = 0, where the
+  /// energy balance starts (ratio exactly 1). Idempotent; run() and step() call it.
   void initialize();
+  /// One cycle of the algorithm from the synchronized state t^n to t^{n+1}: the step size,
+  /// v^{n+1/2}, x^{n+1}, f^{n+1}, v^{n+1}. Throws RunError on error termination.
+  void step();
+  /// Whether ENDTIM or ENDCYC has been reached.
+  bool finished() const;
 
-  const model::Model& model() const { return model_; }
   const Setup& setup() const { return setup_; }
   const Mesh& mesh() const { return setup_.mesh; }
   const State& state() const { return state_; }
   State& mutable_state() { return state_; }
-  double end_time() const { return model_.termination.endtim; }
+  /// Replaces the state with one of this problem (from serialize / deserialize, or a copy).
+  void restore(State s) { state_ = std::move(s); }
+  /// The ids the serialized State is keyed by.
+  StateIds state_ids() const;
+  double end_time() const { return setup_.termination.endtim; }
   const PhaseTimes& phase_times() const { return times_; }
-  const GoverningElement& governing() const { return governing_; }
-  double initial_dt() const { return dt0_; }
+  const GoverningElement& governing() const { return state_.step.governing; }
+  double initial_dt() const { return state_.step.dt0; }
   /// Force each rigid wall exerts on the structure in the last evaluation.
-  const std::vector<Vec3>& wall_forces() const { return wall_forces_; }
-  const std::vector<contact::RigidWallContact>& walls() const { return walls_; }
+  const std::vector<Vec3>& wall_forces() const { return state_.wall_forces; }
   const std::string& error_message() const { return error_; }
 
-  /// A contact interface at run time: its one or two node-to-surface sides, the resultant force
-  /// on its slave side (side A) in the last evaluation, and what it found at t = 0.
+  /// A rigid wall at run time, with its current state.
+  struct Wall {
+    const contact::RigidWallContact& wall;
+    const contact::RigidWallContact::State& st;
+    std::size_t active_count() const { return contact::RigidWallContact::active_count(st); }
+    double stored_energy() const { return contact::RigidWallContact::stored_energy(st); }
+    double friction_dissipation() const { return st.friction_work; }
+    double kinetic_energy() const { return wall.kinetic_energy(st); }
+    const Vec3& displacement() const { return st.u; }
+    const Vec3& velocity() const { return st.v; }
+    const std::vector<std::int32_t>& nodes() const { return wall.nodes(); }
+    const contact::Obstacle& obstacle() const { return wall.obstacle(); }
+  };
+  std::vector<Wall> walls() const;
+
+  /// A contact interface at run time: its one or two node-to-surface sides with their states,
+  /// the resultant force on its slave side (side A) in the last evaluation, and what it found at
+  /// t = 0.
   struct Contact {
     model::Id id = 0;
-    std::vector<contact::NodeToSurface> sides;
+    const std::vector<contact::NodeToSurface>& sides;
+    const std::vector<contact::NodeToSurface::State>& st;
     Vec3 force{};
-    contact::InitialPenetrations initial;
+    const contact::InitialPenetrations& initial;
     double stored_energy() const;
     double friction_dissipation() const;
+    double damping_dissipation() const;
+    /// Penalty energy of pairs that ended while compressed (NodeToSurface::State).
+    double released_energy() const;
     /// Slave nodes of all sides, and those of them in contact now.
     std::size_t slave_count() const;
     std::size_t active_count() const;
   };
-  const std::vector<Contact>& contacts() const { return contacts_; }
-  const std::vector<RigidBody>& rigid_bodies() const { return rigid_; }
+  std::vector<Contact> contacts() const;
 
-  /// One cycle of the algorithm (exposed for tests and benchmarks).
+  /// A rigid body: its definition and its current motion.
+  struct Body {
+    const RigidBody& body;
+    const RigidBody::State& st;
+    model::Id part() const { return body.part; }
+    double mass() const { return body.mass; }
+    std::size_t node_count() const { return body.nodes.size(); }
+    const Vec3& com() const { return st.com; }
+    const Vec3& v() const { return st.v; }
+    const Vec3& omega() const { return st.omega; }
+    const std::array<bool, 6>& fixed() const { return body.fixed; }
+  };
+  std::vector<Body> rigid_bodies() const;
+
+  /// The phases of step() (exposed for tests).
   void synchronize_velocities();
   void advance_nodes();
   void compute_forces();
@@ -98,38 +134,38 @@ private:
   void compute_element_forces();
   void compute_contact_forces();
   void compute_external_forces(double t);
-  void kick(double h, double t_target, bool to_full_step);
+  /// Velocity kick over h; returns the work of the velocity boundary conditions.
+  double kick(double h, double t_target, bool to_full_step);
   void check_finite() const;
   void time_phase(Phase p, const std::function<void()>& fn);
   void exclude_own_elements(contact::NodeToSurface& nts, const ContactSide& side) const;
 
-  const model::Model& model_;
   RunOptions options_;
   Setup setup_;
   State state_;
   std::unique_ptr<ThreadPool> pool_;
   std::vector<contact::RigidWallContact> walls_;
-  std::vector<Vec3> wall_forces_;
-  std::vector<Contact> contacts_;
-  std::vector<RigidBody> rigid_; ///< the rigid bodies, moving
-  std::vector<char> rigid_node_; ///< nodes that move with a rigid body
-  /// Work units of the element pass: runs of consecutive elements of one block, coloured so
-  /// that chunks of one colour share no node. A colour's chunks run concurrently and add their
-  /// forces straight into the nodes; colours run one after the other, so every node receives
-  /// its contributions in the same order whatever the number of threads.
-  struct ElementChunk {
-    std::size_t block, begin, end;
+  struct Interface {
+    model::Id id = 0;
+    std::vector<contact::NodeToSurface> sides;
+    contact::InitialPenetrations initial;
   };
-  std::vector<std::vector<ElementChunk>> color_chunks_;
-  void color_chunks();
+  std::vector<Interface> contacts_;
+  std::vector<RigidBody> rigid_; ///< the rigid bodies' definitions
+  std::vector<char> rigid_node_; ///< nodes that move with a rigid body
+  /// Work units of the element pass: runs of batches of one block, of a fixed size, run on any
+  /// thread. Each element writes its corner forces; each node then sums its corners in the
+  /// canonical order of `corners_`, so the result does not depend on the number of threads.
+  struct ElementChunk {
+    std::size_t block, batch_begin, batch_end;
+  };
+  std::vector<ElementChunk> element_chunks_;
+  CornerAssembly corners_;
+  std::vector<double> corner_force_; ///< 3 per corner, scratch of the element pass
   double tssfac_ = 0.9;
-  double dt0_ = 0.0;
   double dt_min_factor_ = 1e-3;
-  double dt_next_ = 0.0; ///< stable step from the last element pass
-  GoverningElement governing_;
   PhaseTimes times_;
   std::string error_;
-  bool initialized_ = false;
 };
 
 } // namespace crumple::solver

@@ -1,10 +1,15 @@
 #pragma once
 /// The runtime model: index-based, structure of arrays, elements grouped in blocks of one
-/// element type and one material (one block per part). Built once from model::Model.
+/// element type and one material (one block per part). Built once from model::Model, in a
+/// canonical order that depends on the deck's ids only: nodes by ascending id, blocks by part
+/// id, elements of a block by ascending id. A deck whose lines are shuffled builds the same mesh.
+#include "element/element_state.hpp"
+#include "element/element_type.hpp"
 #include "material/material.hpp"
 #include "model/model.hpp"
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -12,48 +17,60 @@ namespace crumple::solver {
 
 using Index = std::int32_t;
 
-enum class HourglassForm { Viscous, Stiffness };
-
-struct HourglassControl {
-  int ihq = 1; ///< LS-DYNA type 1-5
-  double qh = 0.1;
-  HourglassForm form() const {
-    return ihq >= 4 ? HourglassForm::Stiffness : HourglassForm::Viscous;
-  }
-  /// IHQ 1 uses the raw base vectors Gamma; 2-5 the orthogonalized gamma of F&B.
-  bool orthogonal() const { return ihq != 1; }
-};
-
-/// A block of hex8 elements of one part.
-struct SolidBlock {
+/// A block of elements of one type and one part.
+struct ElementBlock {
+  element::ElementType type = element::ElementType::Hex8;
   model::Id part_id = 0;
   std::string name;
   material::Law law;
-  HourglassControl hourglass;
-  double q1 = 1.5, q2 = 0.06; ///< bulk viscosity (quadratic, linear)
+  element::SolidControls controls;
   bool rigid = false; ///< a *MAT_RIGID part: no element forces, its nodes move with its body
   std::vector<model::Id> element_id;
-  std::vector<Index> conn; ///< 8 per element
+  std::vector<Index> conn; ///< nodes_per_element() per element, in the type's node order
+  int nodes_per_element() const { return element::traits(type).nodes; }
   std::size_t size() const { return element_id.size(); }
+  std::span<const Index> nodes(std::size_t e) const {
+    const auto npe = static_cast<std::size_t>(nodes_per_element());
+    return std::span<const Index>(conn).subspan(npe * e, npe);
+  }
 };
 
 struct Mesh {
   std::vector<model::Id> node_id;
   std::vector<double> x0, y0, z0; ///< reference coordinates
-  std::vector<SolidBlock> blocks;
+  std::vector<ElementBlock> blocks;
   std::int64_t num_elements = 0;
+  /// Whether some element's nodes carry rotations (the nodal rotation group is allocated).
+  bool rotations = false;
   std::size_t num_nodes() const { return node_id.size(); }
 };
 
-/// Reference coordinates of element e of block b, in its node order.
-inline void reference_coordinates(const Mesh& mesh, const SolidBlock& b, std::size_t e,
-                                  double x[8][3]) {
-  for (int a = 0; a < 8; ++a) {
-    const Index n = b.conn[8 * e + a];
+/// Reference coordinates of element e of block b, in its node order (x holds
+/// b.nodes_per_element() rows).
+inline void reference_coordinates(const Mesh& mesh, const ElementBlock& b, std::size_t e,
+                                  double (*x)[3]) {
+  const auto nodes = b.nodes(e);
+  for (std::size_t a = 0; a < nodes.size(); ++a) {
+    const Index n = nodes[a];
     x[a][0] = mesh.x0[n];
     x[a][1] = mesh.y0[n];
     x[a][2] = mesh.z0[n];
   }
 }
+
+/// Volume of element e of block b in the reference configuration.
+double reference_volume(const Mesh& mesh, const ElementBlock& b, std::size_t e);
+
+/// Canonical assembly of element corner forces: every deformable block writes its elements'
+/// corner forces to one array (3 per corner, block after block); each node sums its corners in
+/// the fixed order block, element, local node, which follows the deck's ids. The nodal sum is
+/// then the same for any number of threads, any chunking and any shuffling of the deck's lines.
+struct CornerAssembly {
+  std::vector<std::size_t> block_base; ///< first corner of each block (SIZE_MAX: no forces)
+  std::vector<std::int64_t> offset;    ///< node i's corners: list[offset[i] .. offset[i+1])
+  std::vector<std::uint32_t> list;
+  std::size_t corners = 0;
+  static CornerAssembly build(const Mesh& mesh);
+};
 
 } // namespace crumple::solver

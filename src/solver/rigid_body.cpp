@@ -23,7 +23,10 @@ Vec3 solve(const Mat3& a, const Vec3& b) {
 
 } // namespace
 
-void RigidBody::initialize(const NodalState& n) {
+RigidBody::State RigidBody::initialize(const NodalState& n) {
+  State st;
+  Vec3& com = st.com;
+  Mat3& inertia = st.inertia;
   mass = 0.0;
   com = {};
   for (auto i : nodes) {
@@ -44,12 +47,17 @@ void RigidBody::initialize(const NodalState& n) {
     p = p + m * vi;
     l = l + m * cross(r, vi);
   }
-  v = mass > 0.0 ? (1.0 / mass) * p : Vec3{};
-  omega = solve(inertia, l);
+  st.v = mass > 0.0 ? (1.0 / mass) * p : Vec3{};
+  st.omega = solve(inertia, l);
+  return st;
 }
 
-double RigidBody::kick(NodalState& n, double h, double t_target, double t_now, double dt_next,
-                       bool to_full_step) {
+double RigidBody::kick(State& st, NodalState& n, double h, double t_target, double t_now,
+                       double dt_next, bool to_full_step) const {
+  const Vec3& com = st.com;
+  const Mat3& inertia = st.inertia;
+  Vec3& v = st.v;
+  Vec3& omega = st.omega;
   // Resultant force and moment about the centre of mass.
   Vec3 f{}, mo{};
   for (auto i : nodes) {
@@ -93,7 +101,11 @@ double RigidBody::kick(NodalState& n, double h, double t_target, double t_now, d
   return work;
 }
 
-void RigidBody::drift(NodalState& n, double dt) {
+void RigidBody::drift(State& st, NodalState& n, double dt) const {
+  Vec3& com = st.com;
+  Mat3& inertia = st.inertia;
+  const Vec3& v = st.v;
+  const Vec3& omega = st.omega;
   // Incremental rotation R = exp(dt [omega]) (Rodrigues), about the centre of mass.
   const Vec3 th = dt * omega;
   const double a = norm(th);

@@ -23,24 +23,30 @@ struct RigidMotion {
 };
 
 struct RigidBody {
+  /// What evolves (kept in the solver's State).
+  struct State {
+    Vec3 com{};        ///< centre of mass
+    Mat3 inertia{};    ///< about the centre of mass, global axes, current orientation
+    Vec3 v{}, omega{}; ///< velocity of the centre of mass and angular velocity
+    friend bool operator==(const State&, const State&) = default;
+  };
+
   model::Id part = 0;
   std::vector<std::int32_t> nodes;
-  double mass = 0.0;
-  Vec3 com{}, com0{};          ///< centre of mass now and at t = 0
-  Mat3 inertia{};              ///< about the centre of mass, global axes, current orientation
-  Vec3 v{}, omega{};           ///< velocity of the centre of mass and angular velocity
+  double mass = 0.0;           ///< set by initialize()
+  Vec3 com0{};                 ///< centre of mass at t = 0, set by initialize()
   std::array<bool, 6> fixed{}; ///< CON1 / CON2 constraints (translations, rotations)
   std::vector<RigidMotion> motions;
 
   /// Mass, centre and inertia from the nodal masses; v and omega from the nodal velocities
   /// (a least-squares fit: momentum and angular momentum are kept).
-  void initialize(const NodalState& n);
+  State initialize(const NodalState& n);
   /// Velocity kick over h with the nodal forces, then constraints and prescribed motions at
   /// t_target; sets the nodes' velocities v + omega x r. Returns the work of the constraints.
-  double kick(NodalState& n, double h, double t_target, double t_now, double dt_next,
-              bool to_full_step);
+  double kick(State& st, NodalState& n, double h, double t_target, double t_now, double dt_next,
+              bool to_full_step) const;
   /// Moves the body and its nodes over dt: x_c += dt v, rotation by dt omega (Rodrigues).
-  void drift(NodalState& n, double dt);
+  void drift(State& st, NodalState& n, double dt) const;
 };
 
 } // namespace crumple::solver

@@ -1,6 +1,6 @@
 #include "solver/setup.hpp"
 
-#include "element/hex8.hpp"
+#include "element/element_type.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -75,11 +75,11 @@ Index node_of(const Setup& s, model::Id id, const SourcePos& pos, const char* fi
   return n->second;
 }
 
-const model::Curve* curve_of(const model::Model& model, model::Id id, const SourcePos& pos,
-                             const char* field) {
+const model::Curve* curve_of(const std::map<model::Id, model::Curve>& curves, model::Id id,
+                             const SourcePos& pos, const char* field) {
   if (id == 0) return nullptr;
-  const auto c = model.curves.find(id);
-  if (c == model.curves.end())
+  const auto c = curves.find(id);
+  if (c == curves.end())
     throw InputError(pos, field, "curve " + std::to_string(id) + " is not defined");
   return &c->second;
 }
@@ -98,42 +98,48 @@ struct FaceKeyHash {
   }
 };
 
-/// Exterior faces of the given blocks with, for each, the penalty stiffness
-/// SLSFAC SFM K A^2 / V of the element it belongs to (THEORY.md section 5, LS-DYNA SOFT 0).
+/// Exterior faces of the given blocks, as their element types supply them, with for each the
+/// stable face id, the owning element and the penalty stiffness SLSFAC SFM K A^2 / V of that
+/// element (THEORY.md section 5, LS-DYNA SOFT 0).
 ContactSide surface_of_blocks(const Mesh& mesh, const std::vector<std::size_t>& blocks,
                               double scale) {
-  std::vector<Index> conn;
-  for (std::size_t b : blocks)
-    conn.insert(conn.end(), mesh.blocks[b].conn.begin(), mesh.blocks[b].conn.end());
-  ContactSide side;
-  side.segments = contact::exterior_faces(conn);
-  std::unordered_map<FaceKey, std::size_t, FaceKeyHash> index;
-  for (std::size_t k = 0; k < side.segments.size(); ++k)
-    index.emplace(FaceKey(side.segments[k].n), k);
-  side.segment_stiffness.assign(side.segments.size(), 0.0);
-  side.segment_owner.assign(side.segments.size(), -1);
+  struct FaceOf {
+    std::size_t block, element;
+    int face;
+  };
+  std::vector<std::array<std::int32_t, 4>> faces;
+  std::vector<FaceOf> of;
   for (std::size_t b : blocks) {
-    const SolidBlock& blk = mesh.blocks[b];
-    const auto* j2 = std::get_if<material::J2Plasticity>(&blk.law);
-    const auto& el = j2 ? j2->elastic : std::get<material::Elastic>(blk.law);
+    const ElementBlock& blk = mesh.blocks[b];
+    const auto local = element::contact_faces(blk.type);
     for (std::size_t e = 0; e < blk.size(); ++e) {
-      double x[8][3];
-      reference_coordinates(mesh, blk, e, x);
-      const double vol = element::hex8_volume(x);
-      for (const auto& f : contact::hex_faces) {
-        std::array<std::int32_t, 4> nodes;
-        for (int a = 0; a < 4; ++a) nodes[a] = blk.conn[8 * e + f[a]];
-        const auto it = index.find(FaceKey(nodes));
-        if (it == index.end()) continue;
-        contact::SegmentPoints p;
-        for (int a = 0; a < 4; ++a) p[a] = {x[f[a]][0], x[f[a]][1], x[f[a]][2]};
-        double area;
-        contact::segment_normal(p, &area);
-        side.segment_stiffness[it->second] = scale * el.bulk * area * area / vol;
-        side.segment_owner[it->second] =
-            (static_cast<std::int64_t>(b) << 32) | static_cast<std::int64_t>(e);
+      const auto nodes = blk.nodes(e);
+      for (std::size_t f = 0; f < local.size(); ++f) {
+        std::array<std::int32_t, 4> n;
+        for (int a = 0; a < 4; ++a) n[a] = nodes[local[f][a]];
+        faces.push_back(n);
+        of.push_back({b, e, static_cast<int>(f)});
       }
     }
+  }
+  ContactSide side;
+  const auto exterior = contact::exterior_faces(faces, side.segments);
+  side.segment_stiffness.resize(exterior.size());
+  side.segment_owner.resize(exterior.size());
+  side.segment_id.resize(exterior.size());
+  for (std::size_t k = 0; k < exterior.size(); ++k) {
+    const FaceOf& o = of[exterior[k]];
+    const ElementBlock& blk = mesh.blocks[o.block];
+    const auto& face = faces[exterior[k]];
+    contact::SegmentPoints p;
+    for (int a = 0; a < 4; ++a) p[a] = {mesh.x0[face[a]], mesh.y0[face[a]], mesh.z0[face[a]]};
+    double area;
+    contact::segment_normal(p, &area);
+    const double bulk = material::elastic_constants(blk.law).bulk;
+    side.segment_stiffness[k] = scale * bulk * area * area / reference_volume(mesh, blk, o.element);
+    side.segment_owner[k] =
+        (static_cast<std::int64_t>(o.block) << 32) | static_cast<std::int64_t>(o.element);
+    side.segment_id[k] = element::face_id(blk.type, blk.element_id[o.element], o.face);
   }
   side.slaves = contact::surface_nodes(side.segments);
   return side;
@@ -159,6 +165,7 @@ void drop_symmetry_faces(ContactSide& side, const Mesh& mesh,
     kept.segments.push_back(side.segments[k]);
     kept.segment_stiffness.push_back(side.segment_stiffness[k]);
     kept.segment_owner.push_back(side.segment_owner[k]);
+    kept.segment_id.push_back(side.segment_id[k]);
   }
   kept.slaves = contact::surface_nodes(kept.segments);
   side = std::move(kept);
@@ -173,21 +180,41 @@ Vec3 unit(const Vec3& v) {
 
 Setup build_setup(const model::Model& model) {
   Setup s;
+  // The problem owns its copies: motions and loads point into these curves.
+  s.curves = model.curves;
+  s.termination = model.termination;
+  s.timestep = model.timestep;
   Mesh& mesh = s.mesh;
   const auto& nodes = model.nodes;
-  mesh.node_id = nodes.id;
-  mesh.x0 = nodes.x;
-  mesh.y0 = nodes.y;
-  mesh.z0 = nodes.z;
+  // Nodes in ascending id order, whatever the order of the deck's lines.
+  std::vector<std::size_t> order(nodes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return nodes.id[a] < nodes.id[b]; });
+  mesh.node_id.resize(nodes.size());
+  mesh.x0.resize(nodes.size());
+  mesh.y0.resize(nodes.size());
+  mesh.z0.resize(nodes.size());
   s.node_index.reserve(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) s.node_index[nodes.id[i]] = static_cast<Index>(i);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::size_t k = order[i];
+    mesh.node_id[i] = nodes.id[k];
+    mesh.x0[i] = nodes.x[k];
+    mesh.y0[i] = nodes.y[k];
+    mesh.z0[i] = nodes.z[k];
+    s.node_index[nodes.id[k]] = static_cast<Index>(i);
+  }
 
-  // One block per part, parts in id order, elements in deck order within a part.
+  // One block per part, parts in id order, elements in id order within a part.
   std::map<model::Id, std::vector<std::size_t>> by_part;
   for (std::size_t e = 0; e < model.solids.size(); ++e) by_part[model.solids.part[e]].push_back(e);
-  for (const auto& [pid, elems] : by_part) {
+  for (auto& [pid, elems] : by_part) {
+    std::sort(elems.begin(), elems.end(), [&](std::size_t a, std::size_t b) {
+      return model.solids.id[a] < model.solids.id[b];
+    });
     const model::Part& part = model.parts.at(pid);
-    SolidBlock b;
+    ElementBlock b;
+    b.type = element::ElementType::Hex8;
     b.part_id = pid;
     b.name = part.title.empty() ? "part " + std::to_string(pid) : part.title;
     b.law = make_law(model.materials.at(part.mid), model);
@@ -199,10 +226,10 @@ Setup build_setup(const model::Model& model) {
       q1 = hg.q1;
       q2 = hg.q2;
     }
-    b.hourglass.ihq = hg.ihq == 0 ? 1 : hg.ihq;
-    b.hourglass.qh = hg.qh;
-    b.q1 = q1;
-    b.q2 = q2;
+    b.controls.hourglass.ihq = hg.ihq == 0 ? 1 : hg.ihq;
+    b.controls.hourglass.qh = hg.qh;
+    b.controls.q1 = q1;
+    b.controls.q2 = q2;
     b.element_id.reserve(elems.size());
     b.conn.reserve(8 * elems.size());
     for (std::size_t e : elems) {
@@ -218,10 +245,11 @@ Setup build_setup(const model::Model& model) {
   std::set<std::pair<Index, int>> fixed;
   static constexpr bool tc_mask[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
                                          {1, 1, 0}, {0, 1, 1}, {1, 0, 1}, {1, 1, 1}};
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const int tc = nodes.tc.empty() ? 0 : nodes.tc[i];
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const int tc = nodes.tc.empty() ? 0 : nodes.tc[k];
+    const Index i = s.node_index.at(nodes.id[k]);
     for (int d = 0; d < 3; ++d)
-      if (tc > 0 && tc < 8 && tc_mask[tc][d]) fixed.insert({static_cast<Index>(i), d});
+      if (tc > 0 && tc < 8 && tc_mask[tc][d]) fixed.insert({i, d});
   }
   for (const auto& spc : model.spcs) {
     std::vector<Index> targets = spc.is_set
@@ -237,7 +265,7 @@ Setup build_setup(const model::Model& model) {
     std::vector<Index> targets = pm.is_set
                                      ? node_set(model, s, pm.target, pm.pos, "NSID")
                                      : std::vector<Index>{node_of(s, pm.target, pm.pos, "NID")};
-    const model::Curve* c = curve_of(model, pm.lcid, pm.pos, "LCID");
+    const model::Curve* c = curve_of(s.curves, pm.lcid, pm.pos, "LCID");
     if (!c) throw InputError(pm.pos, "LCID", "a prescribed motion needs a curve");
     for (Index n : targets)
       s.motions.push_back({n, pm.dof - 1, pm.vad, c, pm.sf, pm.birth, pm.death});
@@ -259,7 +287,7 @@ Setup build_setup(const model::Model& model) {
       }
     for (const auto& pm : model.prescribed) {
       if (!pm.is_rigid || pm.target != b.part_id) continue;
-      const model::Curve* c = curve_of(model, pm.lcid, pm.pos, "LCID");
+      const model::Curve* c = curve_of(s.curves, pm.lcid, pm.pos, "LCID");
       if (!c) throw InputError(pm.pos, "LCID", "a prescribed motion needs a curve");
       const int dof = pm.dof <= 3 ? pm.dof - 1 : pm.dof - 2; // 1-3 -> 0-2, 5-7 -> 3-5
       if (pm.vad == 2 && dof >= 3)
@@ -272,14 +300,14 @@ Setup build_setup(const model::Model& model) {
   }
 
   for (const auto& bl : model.body_loads)
-    s.body.push_back({bl.axis, curve_of(model, bl.lcid, bl.pos, "LCID"), bl.sf});
+    s.body.push_back({bl.axis, curve_of(s.curves, bl.lcid, bl.pos, "LCID"), bl.sf});
 
   for (const auto& pl : model.pressures) {
     const auto it = model.segment_sets.find(pl.ssid);
     if (it == model.segment_sets.end())
       throw InputError(pl.pos, "SSID",
                        "segment set " + std::to_string(pl.ssid) + " is not defined");
-    s.pressure_loads.push_back({curve_of(model, pl.lcid, pl.pos, "LCID"), pl.sf, pl.at});
+    s.pressure_loads.push_back({curve_of(s.curves, pl.lcid, pl.pos, "LCID"), pl.sf, pl.at});
     for (const auto& seg : it->second.segments) {
       PressureFace f;
       for (int k = 0; k < 4; ++k) f.nodes[k] = node_of(s, seg[k], it->second.pos, "N");
@@ -329,7 +357,7 @@ Setup build_setup(const model::Model& model) {
     }
   };
   auto copy_curve = [&](model::Id id, const SourcePos& pos) {
-    const model::Curve* c = curve_of(model, id, pos, "LCID");
+    const model::Curve* c = curve_of(s.curves, id, pos, "LCID");
     if (!c) throw InputError(pos, "LCID", "a moving wall needs a curve");
     return contact::TimeCurve{c->x, c->y};
   };
@@ -465,6 +493,7 @@ Setup build_setup(const model::Model& model) {
           side.segments.push_back(ext.segments[f->second]);
           side.segment_stiffness.push_back(ext.segment_stiffness[f->second]);
           side.segment_owner.push_back(ext.segment_owner[f->second]);
+          side.segment_id.push_back(ext.segment_id[f->second]);
         }
         side.slaves = contact::surface_nodes(side.segments);
         return side;
@@ -492,11 +521,13 @@ Setup build_setup(const model::Model& model) {
     } else {
       ContactSide b = surface(ci.msid, ci.mstyp, ci.sfm, "MSID");
       if (ci.kind == Kind::SurfaceToSurface) {
-        ContactSide ba{b.slaves, a.segments, a.segment_stiffness, a.segment_owner};
-        cs.sides.push_back({a.slaves, b.segments, b.segment_stiffness, b.segment_owner});
+        ContactSide ba{b.slaves, a.segments, a.segment_stiffness, a.segment_owner, a.segment_id};
+        cs.sides.push_back(
+            {a.slaves, b.segments, b.segment_stiffness, b.segment_owner, b.segment_id});
         cs.sides.push_back(std::move(ba));
       } else {
-        cs.sides.push_back({a.slaves, b.segments, b.segment_stiffness, b.segment_owner});
+        cs.sides.push_back(
+            {a.slaves, b.segments, b.segment_stiffness, b.segment_owner, b.segment_id});
       }
     }
     // Search margin: half the mean master segment size.
@@ -575,12 +606,12 @@ Setup build_setup(const model::Model& model) {
 std::vector<double> lumped_masses(const Mesh& mesh) {
   std::vector<double> m(mesh.num_nodes(), 0.0);
   for (const auto& b : mesh.blocks) {
-    const double rho = material::density(b.law);
+    const double rho = material::elastic_constants(b.law).rho;
+    const int npe = b.nodes_per_element();
     for (std::size_t e = 0; e < b.size(); ++e) {
-      double x[8][3];
-      reference_coordinates(mesh, b, e, x);
-      const double share = rho * element::hex8_volume(x) / 8.0;
-      for (int a = 0; a < 8; ++a) m[b.conn[8 * e + a]] += share;
+      // Row-sum lumping of the one-point hex: rho V / 8 at each node.
+      const double share = rho * reference_volume(mesh, b, e) / npe;
+      for (const Index n : b.nodes(e)) m[n] += share;
     }
   }
   return m;

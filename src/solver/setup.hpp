@@ -7,6 +7,7 @@
 #include "solver/rigid_body.hpp"
 
 #include <cstdint>
+#include <map>
 #include <unordered_map>
 #include <vector>
 
@@ -52,6 +53,7 @@ struct ContactSide {
   std::vector<contact::Segment> segments;
   std::vector<double> segment_stiffness;   ///< SLSFAC SFM K A^2 / V of each master segment
   std::vector<std::int64_t> segment_owner; ///< element of each segment: (block << 32) | element
+  std::vector<std::int64_t> segment_id;    ///< stable id of each segment (element::face_id)
 };
 
 /// A contact interface: one side (nodes to surface, single surface) or two (surface to
@@ -68,7 +70,19 @@ struct ContactSetup {
   double search_margin = 0;
 };
 
+/// The problem: everything the solver needs from the deck, built once and never changed by a
+/// run (the model it came from may be gone). Not copyable: motions and loads point into its
+/// curves.
 struct Setup {
+  Setup() = default;
+  Setup(Setup&&) = default;
+  Setup& operator=(Setup&&) = default;
+  Setup(const Setup&) = delete;
+  Setup& operator=(const Setup&) = delete;
+
+  std::map<model::Id, model::Curve> curves;
+  model::Termination termination;
+  model::Timestep timestep;
   Mesh mesh;
   std::unordered_map<model::Id, Index> node_index;
   std::vector<DofMotion> motions; ///< SPCs first, then prescribed motions
@@ -86,7 +100,7 @@ struct Setup {
 /// Builds everything from a validated model. Throws InputError for what validation cannot see.
 Setup build_setup(const model::Model& model);
 
-/// Nodal lumped masses rho V / 8 from the reference geometry.
+/// Nodal lumped masses from the reference geometry, as each element type lumps them.
 std::vector<double> lumped_masses(const Mesh& mesh);
 
 } // namespace crumple::solver

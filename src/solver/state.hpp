@@ -1,7 +1,11 @@
 #pragma once
 /// All evolving state of a run in one value, so that a cycle can be checkpointed, restarted and
 /// compared bitwise.
-#include "material/material.hpp"
+#include "contact/node_to_surface.hpp"
+#include "contact/rigid_wall.hpp"
+#include "element/element_state.hpp"
+#include "model/model.hpp"
+#include "solver/rigid_body.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -10,6 +14,11 @@ namespace crumple::solver {
 
 /// Nodal fields, structure of arrays. Forces are split by origin so each can be accounted for
 /// in the energy balance: internal (stress and hourglass), external (loads), contact.
+///
+/// The dof layout: three translations at every node; the rotational group (angular velocity,
+/// moments by the same origins, rotational inertia) is allocated only when some element's
+/// nodes carry rotations (shells, beams), and then for every node (a solid's node keeps zero
+/// rotational inertia and its rotations are not integrated).
 struct NodalState {
   std::vector<double> x, y, z;
   std::vector<double> vx, vy, vz;
@@ -17,36 +26,90 @@ struct NodalState {
   std::vector<double> fex, fey, fez;
   std::vector<double> fcx, fcy, fcz;
   std::vector<double> mass;
-  void resize(std::size_t n);
+  std::vector<double> wx, wy, wz;    ///< angular velocity
+  std::vector<double> mix, miy, miz; ///< internal moments
+  std::vector<double> mex, mey, mez; ///< external moments
+  std::vector<double> inertia;       ///< rotational inertia (isotropic, lumped)
+  bool has_rotations() const { return !inertia.empty(); }
+  void resize(std::size_t n, bool rotations = false);
+  friend bool operator==(const NodalState&, const NodalState&) = default;
 };
 
-/// Per-element state of one block.
-struct BlockState {
-  std::vector<Sym6> stress; ///< Cauchy stress at t^n
-  std::vector<Sym6> back;   ///< back stress (kinematic hardening only, else empty)
-  std::vector<material::History> history;
-  std::vector<std::array<double, 12>> hourglass; ///< stiffness-form hourglass displacements
-};
+using BlockState = element::ElementState;
 
+/// The energy balance, kept in one place (THEORY.md section 7).
 struct Energies {
-  double kinetic = 0, internal = 0, hourglass = 0, contact = 0, external_work = 0;
-  double initial = 0; ///< kinetic + internal at t = 0
-  double total() const { return kinetic + internal + hourglass + contact; }
-  /// Energy ratio (E_kin + E_int + E_hg + E_contact) / (E_0 + W_ext), 1 when nothing happens.
+  double kinetic = 0, internal = 0, hourglass = 0;
+  /// Sliding interfaces: penalty energy stored in the active pairs now, plus friction and
+  /// normal damping dissipated and penalty energy released by pairs that ended compressed, so
+  /// far (LS-DYNA glstat's sliding interface energy).
+  double contact = 0;
+  /// Rigid walls: stored penalty energy plus friction dissipated (glstat's stonewall energy).
+  double rigidwall = 0;
+  double external_work = 0;
+  /// Work of all contact and rigid-wall forces taken from the structure, integrated from the
+  /// nodal forces and velocities: contact + rigidwall follow it while the penalty method
+  /// neither makes nor loses energy (onset, release), so the two differ by exactly that.
+  double contact_work = 0;
+  double initial = 0; ///< total() at t = 0
+  double total() const { return kinetic + internal + hourglass + contact + rigidwall; }
+  /// Energy ratio total / (E_0 + W_ext), exactly 1 at t = 0.
   double ratio() const {
     const double ref = initial + external_work;
     return ref != 0.0 ? total() / ref : 1.0;
   }
+  friend bool operator==(const Energies&, const Energies&) = default;
 };
 
+/// The element that governs the stable step.
+struct GoverningElement {
+  model::Id element = 0, part = 0;
+  double dt = 0.0;
+  friend bool operator==(const GoverningElement&, const GoverningElement&) = default;
+};
+
+/// The step controller: the elements' stable step from the last element pass, the first step,
+/// and the element that set the last.
+struct StepControl {
+  double dt_stable = 0.0;
+  double dt0 = 0.0;
+  GoverningElement governing;
+  friend bool operator==(const StepControl&, const StepControl&) = default;
+};
+
+/// Everything that evolves during a run, in one value: stepping, serializing it, restoring it
+/// into a fresh solver of the same problem and stepping on gives bit-identical results.
 struct State {
+  bool initialized = false; ///< forces at t = 0 evaluated and the first step chosen
   double time = 0.0;
   double dt = 0.0;      ///< dt^{n+1/2}: the step about to be taken
   double dt_prev = 0.0; ///< dt^{n-1/2}
   std::int64_t cycle = 0;
+  StepControl step;
   NodalState nodes;
   std::vector<BlockState> blocks;
+  std::vector<RigidBody::State> rigid_bodies;
+  std::vector<contact::RigidWallContact::State> walls;
+  std::vector<Vec3> wall_forces; ///< force of each wall on the structure, last evaluation
+  /// Per contact interface, its one or two sides.
+  std::vector<std::vector<contact::NodeToSurface::State>> contacts;
+  std::vector<Vec3> contact_forces; ///< resultant on each interface's side A, last evaluation
   Energies energy;
+  /// Next output time of each output schedule (the recorder's, in its order).
+  std::vector<double> output_next;
+  friend bool operator==(const State&, const State&) = default;
 };
+
+/// The State as bytes and back (the restart file's payload): every field, contact pairs keyed
+/// by (slave node id, segment id) so that they do not depend on how the solver numbers them.
+struct StateIds {
+  std::vector<model::Id> node_id;
+  /// Per interface and side: slave node ids (as slaves()) and segment stable ids.
+  std::vector<std::vector<std::vector<model::Id>>> slave_id;
+  std::vector<std::vector<std::vector<std::int64_t>>> segment_id;
+};
+std::vector<char> serialize(const State& s, const StateIds& ids);
+/// Throws std::runtime_error when the bytes are not a state of this problem.
+State deserialize(const std::vector<char>& bytes, const StateIds& ids);
 
 } // namespace crumple::solver

@@ -30,13 +30,14 @@ Collision collide(double heavy, double light, double sofscl) {
   std::vector<double> mass = {light, light, light, light, heavy};
   std::vector<double> fx(5), fy(5), fz(5);
   NodeToSurface nts({4}, {Segment{{0, 1, 2, 3}}}, {0.0}, sofscl, FrictionLaw{}, 0.0, 1e20, 0.5);
+  auto st = nts.initial_state();
   auto momentum = [&] {
     double p = 0;
     for (int a = 0; a < 5; ++a) p += mass[a] * vz[a];
     return p;
   };
   auto energy = [&] {
-    double e = nts.stored_energy();
+    double e = NodeToSurface::stored_energy(st);
     for (int a = 0; a < 5; ++a) e += 0.5 * mass[a] * vz[a] * vz[a];
     return e;
   };
@@ -47,11 +48,11 @@ Collision collide(double heavy, double light, double sofscl) {
     for (int a = 0; a < 5; ++a) z[a] += dt * vz[a];
     std::fill(fz.begin(), fz.end(), 0.0);
     const NodalView view{x, y, z, vx, vy, vz, mass, fx, fy, fz};
-    nts.apply(view, dt * (cycle + 1), dt, ContactForm::Velocity);
+    nts.apply(st, view, dt * (cycle + 1), dt, ContactForm::Velocity);
     for (int a = 0; a < 5; ++a) vz[a] += dt * fz[a] / mass[a];
     c.energy_ratio_max = std::max(c.energy_ratio_max, energy() / e0);
-    if (nts.active_count() > 0) touched = true;
-    if (touched && nts.active_count() == 0) {
+    if (NodeToSurface::active_count(st) > 0) touched = true;
+    if (touched && NodeToSurface::active_count(st) == 0) {
       c.separated = true;
       break;
     }

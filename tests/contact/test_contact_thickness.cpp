@@ -33,6 +33,7 @@ Fall drop(ContactForm form, double z0 = 0.0417) {
   std::vector<double> mass = {1e6, 1e6, 1e6, 1e6, m};
   std::vector<double> fx(5), fy(5), fz(5);
   NodeToSurface nts({4}, {Segment{{0, 1, 2, 3}}}, {k}, 0.0, FrictionLaw{}, 0.0, 1e20, 0.5);
+  auto st = nts.initial_state();
   nts.set_thickness({kSlaveHalf}, {kSegmentHalf});
   Fall r;
   bool touched = false;
@@ -40,14 +41,14 @@ Fall drop(ContactForm form, double z0 = 0.0417) {
     z[4] += dt * vz[4];
     std::fill(fz.begin(), fz.end(), 0.0);
     const NodalView view{x, y, z, vx, vy, vz, mass, fx, fy, fz};
-    nts.apply(view, dt * (cycle + 1), dt, form);
-    if (nts.active_count() > 0 && !touched) {
+    nts.apply(st, view, dt * (cycle + 1), dt, form);
+    if (NodeToSurface::active_count(st) > 0 && !touched) {
       touched = true;
       r.first_contact_z = z[4];
     }
     r.lowest_z = std::min(r.lowest_z, z[4]);
     vz[4] += dt * fz[4] / m;
-    if (touched && nts.active_count() == 0 && vz[4] > 0.0) break;
+    if (touched && NodeToSurface::active_count(st) == 0 && vz[4] > 0.0) break;
   }
   r.rebound = vz[4] / v0;
   return r;
@@ -75,8 +76,10 @@ TEST(ContactThickness, InitialPenetrationOfTheOffsetSurfaceIsMovedBack) {
   // (no deeper than a tenth of the segment's size, 0.2) moved back onto it, at z = 0.03.
   std::vector<double> x = {-1, 1, 1, -1, 0.1}, y = {-1, -1, 1, 1, 0.2}, z = {0, 0, 0, 0, 0.025};
   NodeToSurface nts({4}, {Segment{{0, 1, 2, 3}}}, {1e4}, 0.0, FrictionLaw{}, 0.0, 1e20, 0.5);
+  auto st = nts.initial_state();
   nts.set_thickness({kSlaveHalf}, {kSegmentHalf});
-  const InitialPenetrations ip = nts.check_initial({x, y, z}, [](std::int32_t) { return true; });
+  const InitialPenetrations ip =
+      nts.check_initial(st, {x, y, z}, [](std::int32_t) { return true; });
   EXPECT_EQ(ip.count, 1u);
   EXPECT_EQ(ip.moved, 1u);
   EXPECT_NEAR(ip.worst_depth, 0.005, 1e-12);

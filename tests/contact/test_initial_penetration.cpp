@@ -26,6 +26,7 @@ struct Scene {
   std::vector<double> fx = std::vector<double>(5), fy = std::vector<double>(5),
                       fz = std::vector<double>(5);
   NodeToSurface nts{{4}, {Segment{{0, 1, 2, 3}}}, {1e4}, 0.0, FrictionLaw{}, 0.0, 1e20, 0.5};
+  NodeToSurface::State st = nts.initial_state();
   double t = 0;
   static constexpr double dt = 1e-4;
   /// One cycle; returns the contact force on the node.
@@ -33,7 +34,7 @@ struct Scene {
     z[4] += dt * vz[4];
     std::fill(fz.begin(), fz.end(), 0.0);
     t += dt;
-    nts.apply({x, y, z, vx, vy, vz, mass, fx, fy, fz}, t, dt, form);
+    nts.apply(st, {x, y, z, vx, vy, vz, mass, fx, fy, fz}, t, dt, form);
     vz[4] += dt * fz[4] / mass[4];
     return fz[4];
   }
@@ -46,7 +47,7 @@ TEST(InitialPenetration, KeptDepthIsTheNodesSurface) {
     Scene s;
     // 0.5 behind, a quarter of the segment's size: by default left out of contact.
     const InitialPenetrations ip = s.nts.check_initial(
-        {s.x, s.y, s.z}, [](std::int32_t) { return true; }, true);
+        s.st, {s.x, s.y, s.z}, [](std::int32_t) { return true; }, true);
     EXPECT_EQ(ip.count, 1u);
     EXPECT_EQ(ip.kept, 1u);
     EXPECT_EQ(ip.moved, 0u);
@@ -57,7 +58,7 @@ TEST(InitialPenetration, KeptDepthIsTheNodesSurface) {
     // then sent back at 1.
     s.vz[4] = -1.0;
     double lowest = 0.0;
-    while (s.vz[4] < 0.0 || s.nts.active_count() > 0) {
+    while (s.vz[4] < 0.0 || NodeToSurface::active_count(s.st) > 0) {
       s.cycle(form);
       lowest = std::min(lowest, s.z[4]);
       ASSERT_LT(s.t, 1.0);

@@ -42,6 +42,7 @@ Drop drop(double k, double xi, double dt) {
   std::vector<double> mass = {1e6, 1e6, 1e6, 1e6, m};
   std::vector<double> fx(5), fy(5), fz(5);
   NodeToSurface nts({4}, {Segment{{0, 1, 2, 3}}}, {k}, 0.0, FrictionLaw{}, 0.0, 1e20, 0.5);
+  auto st = nts.initial_state();
   nts.set_normal_damping(xi);
   Drop d;
   d.least_force = 1e300;
@@ -50,13 +51,13 @@ Drop drop(double k, double xi, double dt) {
     z[4] += dt * vz[4]; // x^{n+1} = x^n + dt v^{n+1/2}
     std::fill(fz.begin(), fz.end(), 0.0);
     const NodalView view{x, y, z, vx, vy, vz, mass, fx, fy, fz};
-    nts.apply(view, dt * (cycle + 1), dt, ContactForm::Velocity);
-    if (nts.active_count() > 0) {
+    nts.apply(st, view, dt * (cycle + 1), dt, ContactForm::Velocity);
+    if (NodeToSurface::active_count(st) > 0) {
       touched = true;
       d.least_force = std::min(d.least_force, fz[4]);
     }
     vz[4] += dt * fz[4] / m; // v^{n+3/2}
-    if (touched && nts.active_count() == 0 && vz[4] > 0.0) break;
+    if (touched && NodeToSurface::active_count(st) == 0 && vz[4] > 0.0) break;
   }
   d.rebound = vz[4] / v0;
   return d;

@@ -88,15 +88,17 @@ TEST(Obstacle, WallMovedByVelocityAndDisplacementCurves) {
   vel.direction = {0, 0, -1};
   vel.curve = {{0.0, 1.0}, {2.0, 2.0}}; // v(t) = 2
   RigidWallContact w(o, {}, {}, vel);
-  for (int k = 1; k <= 10; ++k) w.advance(0.1 * k, 0.1);
-  EXPECT_NEAR(w.displacement()[2], -2.0, 1e-12);
-  expect_vec(w.velocity(), {0, 0, -2});
+  auto ws = w.initial_state();
+  for (int k = 1; k <= 10; ++k) w.advance(ws, 0.1 * k, 0.1);
+  EXPECT_NEAR(ws.u[2], -2.0, 1e-12);
+  expect_vec(ws.v, {0, 0, -2});
   ObstacleMotion disp;
   disp.kind = ObstacleMotion::Kind::Displacement;
   disp.direction = {1, 0, 0};
   disp.curve = {{0.0, 1.0}, {0.0, 3.0}}; // u(t) = 3 t
   RigidWallContact d(o, {}, {}, disp);
-  d.advance(0.5, 0.5);
-  EXPECT_NEAR(d.displacement()[0], 1.5, 1e-12);
-  EXPECT_NEAR(d.velocity()[0], 3.0, 1e-12);
+  auto ds = d.initial_state();
+  d.advance(ds, 0.5, 0.5);
+  EXPECT_NEAR(ds.u[0], 1.5, 1e-12);
+  EXPECT_NEAR(ds.v[0], 3.0, 1e-12);
 }

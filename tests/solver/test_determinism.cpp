@@ -64,8 +64,7 @@ TEST(Determinism, OneAndTwoThreadsAreBitwiseEqual) {
     states[t] = s.state();
   }
   expect_same_nodes(states[0].nodes, states[1].nodes);
-  for (std::size_t e = 0; e < states[0].blocks[0].stress.size(); ++e)
-    ASSERT_EQ(states[0].blocks[0].stress[e], states[1].blocks[0].stress[e]) << "element " << e;
+  EXPECT_EQ(states[0].blocks[0], states[1].blocks[0]);
   EXPECT_EQ(states[0].energy.internal, states[1].energy.internal);
   EXPECT_EQ(states[0].energy.hourglass, states[1].energy.hourglass);
   EXPECT_EQ(states[0].energy.contact, states[1].energy.contact);

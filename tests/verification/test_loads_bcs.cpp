@@ -87,8 +87,7 @@ TEST(LoadsAndMotion, PrescribedVelocityAndDisplacement) {
         if (vad == 0)
           worst = std::max(worst, std::abs(n.vz[i] - 1000.0 * t / t_end));
         else
-          worst =
-              std::max(worst, std::abs(n.z[i] - sv.mesh().z0[i] - sv.model().curves.at(1).eval(t)));
+          worst = std::max(worst, std::abs(n.z[i] - sv.mesh().z0[i] - m.curves.at(1).eval(t)));
       }
       for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(n.vz[i], 0.0);
     });

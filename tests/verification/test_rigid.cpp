@@ -61,8 +61,8 @@ TEST(RigidBody, FreeRotationKeepsShapeAndSpin) {
       worst = std::max(worst, std::abs(d1 - d0));
     }
   EXPECT_LT(worst, 1e-9) << "rigid: distances kept";
-  const auto& body = s.rigid_bodies().at(0);
-  EXPECT_NEAR(body.omega[0], 6283.0, 1e-6 * 6283.0);
+  const auto body = s.rigid_bodies().at(0);
+  EXPECT_NEAR(body.omega()[0], 6283.0, 1e-6 * 6283.0);
   EXPECT_NEAR(s.state().energy.ratio(), 1.0, 1e-6);
 }
 

@@ -104,7 +104,7 @@ TEST(Verification, UniaxialStrainWaveUnderPressureStep) {
       const std::size_t ne = st.size();
       double sum = 0;
       for (std::size_t e = 2 * ne / 5; e < 3 * ne / 5; ++e) {
-        sum += st[e][2];
+        sum += st.at(e, 2);
         ++stress_samples;
       }
       stress_mid = sum / stress_samples;

@@ -1,6 +1,6 @@
 // The hex8 internal-force kernel: patch test on a distorted mesh, objectivity under a large rigid
 // rotation (Hughes & Winget, IJNME 15, 1980), and energy of the hourglass forms.
-#include "solver/solid_forces.hpp"
+#include "element/hex8_forces.hpp"
 
 #include "element/hex8.hpp"
 
@@ -9,15 +9,25 @@
 #include <random>
 
 using namespace crumple;
-using namespace crumple::solver;
+using namespace crumple::element;
 
 namespace {
 
+/// Nodal fields of the patch, structure of arrays.
+struct Nodes {
+  std::vector<double> x, y, z, vx, vy, vz, fix, fiy, fiz;
+  void resize(std::size_t n) {
+    for (auto* f : {&x, &y, &z, &vx, &vy, &vz, &fix, &fiy, &fiz}) f->assign(n, 0.0);
+  }
+};
+
 /// A 2x2x2 block of unit cubes with its interior node and faces perturbed.
 struct Patch {
-  SolidBlock block;
-  BlockState state;
-  NodalState nodes;
+  std::vector<std::int32_t> conn;
+  material::Law law;
+  SolidControls controls;
+  ElementState state;
+  Nodes nodes;
   std::size_t count = 8;
 
   explicit Patch(double distortion, int ihq = 2) {
@@ -38,24 +48,40 @@ struct Patch {
       for (int j = 0; j < 2; ++j)
         for (int i = 0; i < 2; ++i) {
           auto id = [&](int a, int b, int c) { return (i + a) + n * ((j + b) + n * (k + c)); };
-          const Index c[8] = {id(0, 0, 0), id(1, 0, 0), id(1, 1, 0), id(0, 1, 0),
-                              id(0, 0, 1), id(1, 0, 1), id(1, 1, 1), id(0, 1, 1)};
-          block.conn.insert(block.conn.end(), c, c + 8);
-          block.element_id.push_back(static_cast<model::Id>(block.element_id.size() + 1));
+          const std::int32_t c[8] = {id(0, 0, 0), id(1, 0, 0), id(1, 1, 0), id(0, 1, 0),
+                                     id(0, 0, 1), id(1, 0, 1), id(1, 1, 1), id(0, 1, 1)};
+          conn.insert(conn.end(), c, c + 8);
         }
-    block.law = material::Elastic::make(7.8e-9, 2.1e5, 0.3);
-    block.hourglass.ihq = ihq;
-    block.hourglass.qh = 0.1;
-    state.stress.assign(8, Sym6{});
-    state.history.assign(8, {});
-    state.hourglass.assign(8, {});
+    law = material::Elastic::make(7.8e-9, 2.1e5, 0.3);
+    controls.hourglass.ihq = ihq;
+    controls.hourglass.qh = 0.1;
+    reset_state();
   }
+  void reset_state() { state = make_element_state(ElementType::Hex8, law, controls, count); }
+  Sym6 stress(std::size_t e) const {
+    Sym6 s;
+    for (int k = 0; k < 6; ++k) s[k] = state.stress.at(e, k);
+    return s;
+  }
+  void set_stress(std::size_t e, const Sym6& s) {
+    for (int k = 0; k < 6; ++k) state.stress.at(e, k) = s[k];
+  }
+  /// The kernel's corner forces summed per node.
   ElementReduction evaluate(double dt) {
+    std::vector<double> corner(24 * count);
+    const NodalFields f{nodes.x.data(),  nodes.y.data(),  nodes.z.data(),
+                        nodes.vx.data(), nodes.vy.data(), nodes.vz.data()};
+    const auto r = hex8_forces(law, controls, std::span(conn).first(8 * count), count, f, dt, 0,
+                               batch_count(count), state, corner.data());
     std::fill(nodes.fix.begin(), nodes.fix.end(), 0.0);
     std::fill(nodes.fiy.begin(), nodes.fiy.end(), 0.0);
     std::fill(nodes.fiz.begin(), nodes.fiz.end(), 0.0);
-    return compute_solid_forces(block, state, nodes, dt, 0, count, nodes.fix.data(),
-                                nodes.fiy.data(), nodes.fiz.data());
+    for (std::size_t k = 0; k < 8 * count; ++k) {
+      nodes.fix[conn[k]] += corner[3 * k];
+      nodes.fiy[conn[k]] += corner[3 * k + 1];
+      nodes.fiz[conn[k]] += corner[3 * k + 2];
+    }
+    return r;
   }
 };
 
@@ -86,14 +112,13 @@ TEST(SolidForces, PatchTestLinearVelocityOnDistortedMesh) {
     EXPECT_NEAR(r.d_hourglass, 0.0, 1e-18) << "IHQ " << ihq;
     for (std::size_t e = 1; e < 8; ++e)
       for (int k = 0; k < 6; ++k)
-        EXPECT_NEAR(p.state.stress[e][k], p.state.stress[0][k],
-                    1e-9 * std::abs(p.state.stress[0][0]))
+        EXPECT_NEAR(p.stress(e)[k], p.stress(0)[k], 1e-9 * std::abs(p.stress(0)[0]))
             << "IHQ " << ihq << " element " << e;
     // sigma = dt C:D: sigma_xx = dt (lambda trD + 2G D_xx)
-    const auto& m = std::get<material::Elastic>(p.block.law);
+    const auto& m = std::get<material::Elastic>(p.law);
     const double trd = 1e-3 - 5e-4 + 2e-4;
-    EXPECT_NEAR(p.state.stress[0][0], dt * (m.lambda * trd + 2 * m.shear * 1e-3), 1e-9);
-    EXPECT_NEAR(p.state.stress[0][3], dt * 2 * m.shear * 1e-4, 1e-9);
+    EXPECT_NEAR(p.stress(0)[0], dt * (m.lambda * trd + 2 * m.shear * 1e-3), 1e-9);
+    EXPECT_NEAR(p.stress(0)[3], dt * 2 * m.shear * 1e-4, 1e-9);
     // Hourglass forces vanish: the forces are those of the constant stress alone, and at the
     // interior node (shared by all 8 elements) the internal force sums to zero.
     const double f[3] = {p.nodes.fix[13], p.nodes.fiy[13], p.nodes.fiz[13]};
@@ -106,7 +131,8 @@ TEST(SolidForces, RigidRotationRotatesPrestress) {
   // stress rotated, not changed; an unstressed one stays stress-free.
   for (double prestress : {100.0, 0.0}) {
     Patch p(0.0, 2);
-    for (auto& s : p.state.stress) s = {prestress, 0.5 * prestress, 0.0, 0.3 * prestress, 0, 0};
+    for (std::size_t e = 0; e < p.count; ++e)
+      p.set_stress(e, {prestress, 0.5 * prestress, 0.0, 0.3 * prestress, 0, 0});
     const int steps = 200;
     const double dt = 1e-4;
     const double dphi = M_PI / 2 / steps;
@@ -124,7 +150,8 @@ TEST(SolidForces, RigidRotationRotatesPrestress) {
       p.evaluate(dt);
     }
     // R(90) [sxx sxy; sxy syy] R^T = [syy -sxy; -sxy sxx]
-    for (const auto& s : p.state.stress) {
+    for (std::size_t e = 0; e < p.count; ++e) {
+      const Sym6 s = p.stress(e);
       EXPECT_NEAR(s[0], 0.5 * prestress, 1e-9 * 100);
       EXPECT_NEAR(s[1], prestress, 1e-9 * 100);
       EXPECT_NEAR(s[2], 0.0, 1e-9 * 100);
@@ -139,18 +166,17 @@ TEST(SolidForces, HourglassModeIsResistedAndDissipatesEnergy) {
   // A pure hourglass velocity (Gamma_1 pattern in x) on an undistorted cube: the viscous form
   // resists it with positive work, a_h qdot^2 dt with qdot = 8 v0.
   Patch p(0.0, 2);
-  p.block.conn.resize(8);
-  p.block.element_id.resize(1);
-  const double v0 = 1.0;
-  for (int a = 0; a < 8; ++a) p.nodes.vx[p.block.conn[a]] = v0 * crumple::element::hex8_gamma[0][a];
-  const double dt = 1e-6;
   p.count = 1;
+  p.reset_state();
+  const double v0 = 1.0;
+  for (int a = 0; a < 8; ++a) p.nodes.vx[p.conn[a]] = v0 * crumple::element::hex8_gamma[0][a];
+  const double dt = 1e-6;
   const auto r = p.evaluate(dt);
-  const auto& m = std::get<material::Elastic>(p.block.law);
-  const double ah = 0.25 * p.block.hourglass.qh * m.rho * m.wave_speed(); // V = 1
+  const auto& m = std::get<material::Elastic>(p.law);
+  const double ah = 0.25 * p.controls.hourglass.qh * m.rho * m.wave_speed(); // V = 1
   EXPECT_NEAR(r.d_hourglass, ah * 64.0 * v0 * v0 * dt, 1e-4 * ah * 64.0 * dt);
   // The force opposes the mode: f_xI = -a_h 8 v0 Gamma_1I.
   for (int a = 0; a < 8; ++a)
-    EXPECT_NEAR(p.nodes.fix[p.block.conn[a]], -ah * 8.0 * v0 * crumple::element::hex8_gamma[0][a],
+    EXPECT_NEAR(p.nodes.fix[p.conn[a]], -ah * 8.0 * v0 * crumple::element::hex8_gamma[0][a],
                 1e-4 * ah * 8);
 }

@@ -1,0 +1,65 @@
+#pragma once
+/// The element types a block can hold and what each one tells the rest of the solver: its node
+/// count, integration points, whether its nodes carry rotations, its name in result files and the
+/// faces it contributes to contact surfaces. Everything that used to assume "8 nodes, 3 dofs"
+/// asks here.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+namespace crumple::element {
+
+enum class ElementType { Hex8 };
+
+struct ElementTraits {
+  std::string_view name;   ///< for messages and summaries
+  int nodes = 0;           ///< nodes per element
+  int points = 0;          ///< integration points per element
+  bool rotations = false;  ///< its nodes need rotational dofs (shells, beams)
+  std::string_view exodus; ///< Exodus II element type
+};
+
+constexpr ElementTraits traits(ElementType t) {
+  switch (t) {
+  case ElementType::Hex8:
+    return {"hex8 one-point", 8, 1, false, "HEX8"};
+  }
+  return {};
+}
+
+/// Local node numbers of the six faces of a hex in LS-DYNA order (nodes 1-4 the bottom face,
+/// 5-8 above them), each ordered so that its right-hand-rule normal points out of the element.
+inline constexpr std::array<std::array<int, 4>, 6> hex8_faces = {{
+    {0, 3, 2, 1}, // bottom
+    {4, 5, 6, 7}, // top
+    {0, 1, 5, 4},
+    {1, 2, 6, 5},
+    {2, 3, 7, 6},
+    {3, 0, 4, 7},
+}};
+
+/// The faces an element of type t can put on a contact surface, outward normals; a face's
+/// position in this list is its number in the face's stable id.
+inline std::span<const std::array<int, 4>> contact_faces(ElementType t) {
+  switch (t) {
+  case ElementType::Hex8:
+    return hex8_faces;
+  }
+  return {};
+}
+
+/// Whether a face of type t is one-sided (a solid's outer face) or two-sided (a shell's
+/// mid-surface, contacted from either side with its thickness).
+constexpr bool one_sided_faces(ElementType t) {
+  return t == ElementType::Hex8;
+}
+
+/// A face's stable id: its element type, the deck's element id and the face's number in
+/// contact_faces(). It does not change when the deck's lines are reordered, nor (later) when
+/// other faces are added to or removed from a surface.
+constexpr std::int64_t face_id(ElementType t, std::int64_t element_id, int face) {
+  return (static_cast<std::int64_t>(t) << 56) | (element_id << 4) | face;
+}
+
+} // namespace crumple::element

@@ -1,0 +1,259 @@
+#include "element/hex8_forces.hpp"
+
+#include "element/hex8.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <variant>
+
+namespace crumple::element {
+
+double hex8_step_wave_speed(const material::Elastic& el) {
+  return std::sqrt(std::max(3.0 * el.bulk, el.bulk + 4.0 * el.shear / 3.0) / el.rho);
+}
+
+namespace {
+
+/// Cube root of a positive number to full double precision: a bit-level first guess, then
+/// Newton steps (each doubles the correct digits), several times cheaper than std::cbrt.
+inline double cube_root(double v) {
+  std::uint64_t bits = std::bit_cast<std::uint64_t>(v);
+  bits = bits / 3 + 0x2a9f7893782da1ceULL; // exponent / 3, first guess within ~4 %
+  double y = std::bit_cast<double>(bits);
+  for (int k = 0; k < 4; ++k) y -= (y - v / (y * y)) / 3.0;
+  return y;
+}
+
+/// Per-lane kinematics of a batch, kept between the passes.
+struct BatchKinematics {
+  double x[kLanes][8][3], v[kLanes][8][3], b[kLanes][8][3];
+  double d[6][kLanes], w[3][kLanes];
+  double vol[kLanes], vol_mid[kLanes];
+  bool ok[kLanes];
+};
+
+template <class Law>
+ElementReduction forces(const Law& law, const SolidControls& controls,
+                        std::span<const std::int32_t> conn, std::size_t count, const NodalFields& n,
+                        double dt, std::size_t batch_begin, std::size_t batch_end, ElementState& st,
+                        double* corner) {
+  ElementReduction red;
+  const material::Elastic& el = material::elastic_constants(law);
+  const double rho = el.rho;
+  const double c = el.wave_speed();
+  const double c_step = hex8_step_wave_speed(el);
+  const double modulus = rho * c * c; // K + 4G/3
+  const HourglassControl& hgc = controls.hourglass;
+  const bool orthogonal = hgc.orthogonal();
+  const bool stiffness = hgc.form() == HourglassForm::Stiffness;
+  const double qh = hgc.qh;
+  const auto vars = law.state_variables();
+  const int nsv = static_cast<int>(vars.size());
+
+  BatchKinematics k;
+  for (std::size_t bt = batch_begin; bt < batch_end; ++bt) {
+    const std::size_t e0 = bt * kLanes;
+    const int lanes = static_cast<int>(std::min<std::size_t>(kLanes, count - e0));
+
+    // Gather, and D^{n+1/2}, W^{n+1/2} on the mid-step configuration x^{n+1/2} =
+    // x^{n+1} - dt/2 v^{n+1/2} (centre-point gradient): with it the Hughes-Winget rotation is
+    // exact for a rigid rotation increment. Forces use the volume derivatives b at x^{n+1}.
+    for (int l = 0; l < lanes; ++l) {
+      const std::int32_t* cn = &conn[8 * (e0 + l)];
+      auto& x = k.x[l];
+      auto& v = k.v[l];
+      for (int a = 0; a < 8; ++a) {
+        const std::int32_t i = cn[a];
+        x[a][0] = n.x[i];
+        x[a][1] = n.y[i];
+        x[a][2] = n.z[i];
+        v[a][0] = n.vx[i];
+        v[a][1] = n.vy[i];
+        v[a][2] = n.vz[i];
+      }
+      double xm[8][3], bm[8][3];
+      for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i) xm[a][i] = x[a][i] - 0.5 * dt * v[a][i];
+      k.vol_mid[l] = hex8_center_gradient(xm, bm);
+      k.vol[l] = hex8_volume_derivatives(x, k.b[l]);
+      k.ok[l] = k.vol[l] > 0.0 && k.vol_mid[l] > 0.0 && std::isfinite(k.vol[l]);
+      if (!k.ok[l]) {
+        if (red.bad_element < 0) {
+          red.bad_element = static_cast<std::int64_t>(e0 + l);
+          red.bad_volume = k.vol[l];
+        }
+        for (int q = 0; q < 6; ++q) k.d[q][l] = 0.0;
+        for (int q = 0; q < 3; ++q) k.w[q][l] = 0.0;
+        continue;
+      }
+      double lg[3][3];
+      hex8_velocity_gradient(v, bm, 1.0, lg);
+      k.d[0][l] = lg[0][0];
+      k.d[1][l] = lg[1][1];
+      k.d[2][l] = lg[2][2];
+      k.d[3][l] = 0.5 * (lg[0][1] + lg[1][0]);
+      k.d[4][l] = 0.5 * (lg[1][2] + lg[2][1]);
+      k.d[5][l] = 0.5 * (lg[2][0] + lg[0][2]);
+      k.w[0][l] = 0.5 * (lg[0][1] - lg[1][0]);
+      k.w[1][l] = 0.5 * (lg[1][2] - lg[2][1]);
+      k.w[2][l] = 0.5 * (lg[2][0] - lg[0][2]);
+    }
+
+    // Objective stress update: sigma_rot = R sigma^n R^T (and the law's tensor variables), then
+    // the law's batched update to sigma^{n+1}; dE = V dt sigma^{n+1/2} : D.
+    double* stress = st.stress.batch(bt);
+    double* state = nsv > 0 ? st.material.batch(bt) : nullptr;
+    if (dt > 0.0) {
+      double s_n[6][kLanes], s_new[6][kLanes];
+      double sv_n[kMaxStateVariables * kLanes];
+      for (int q = 0; q < 6; ++q)
+        for (int l = 0; l < kLanes; ++l) s_n[q][l] = stress[q * kLanes + l];
+      for (int q = 0; q < nsv * kLanes; ++q) sv_n[q] = state[q];
+      for (int l = 0; l < lanes; ++l) {
+        if (!k.ok[l]) continue;
+        const Mat3 rot = material::hughes_winget_rotation({k.w[0][l], k.w[1][l], k.w[2][l]}, dt);
+        Sym6 s;
+        for (int q = 0; q < 6; ++q) s[q] = s_n[q][l];
+        material::rotate(rot, s);
+        for (int q = 0; q < 6; ++q) s_n[q][l] = s[q];
+        for (int j = 0; j < nsv; ++j) {
+          if (!vars[j].tensor) continue;
+          for (int q = 0; q < 6; ++q) s[q] = sv_n[(j + q) * kLanes + l];
+          material::rotate(rot, s);
+          for (int q = 0; q < 6; ++q) sv_n[(j + q) * kLanes + l] = s[q];
+          j += 5;
+        }
+      }
+      material::PointBatch pb;
+      pb.count = lanes;
+      pb.dt = dt;
+      pb.d = k.d;
+      pb.stress_n = s_n;
+      pb.stress = s_new;
+      pb.state_n = sv_n;
+      pb.state = state;
+      law.update(pb);
+      for (int l = 0; l < lanes; ++l) {
+        if (!k.ok[l]) continue;
+        Sym6 mid, d;
+        for (int q = 0; q < 6; ++q) {
+          mid[q] = 0.5 * (s_n[q][l] + s_new[q][l]);
+          d[q] = k.d[q][l];
+        }
+        red.d_internal += k.vol_mid[l] * dt * ddot(mid, d);
+        for (int q = 0; q < 6; ++q) stress[q * kLanes + l] = s_new[q][l];
+      }
+    }
+
+    for (int l = 0; l < lanes; ++l) {
+      const std::size_t e = e0 + l;
+      if (!k.ok[l]) {
+        std::fill(corner + 24 * e, corner + 24 * (e + 1), 0.0);
+        continue;
+      }
+      const auto& x = k.x[l];
+      const auto& v = k.v[l];
+      const auto& b = k.b[l];
+      const double vol = k.vol[l];
+      double f[8][3];
+      const double tr_d = k.d[0][l] + k.d[1][l] + k.d[2][l];
+
+      // Bulk viscosity (added to the pressure in compression): q = rho L (Q1 L trD^2 - Q2 c trD).
+      const double length = vol / hex8_max_face_area(x);
+      double q = 0.0, q_speed = 0.0;
+      if (tr_d < 0.0) {
+        q = rho * length * (controls.q1 * length * tr_d * tr_d - controls.q2 * c * tr_d);
+        q_speed = controls.q2 * c + controls.q1 * length * (-tr_d);
+        red.d_internal += -q * tr_d * k.vol_mid[l] * dt;
+      }
+
+      // Stable step dt_e = L / (Q + sqrt(Q^2 + c^2)), c the element's bounding speed.
+      const double dt_e = length / (q_speed + std::sqrt(q_speed * q_speed + c_step * c_step));
+      if (dt_e < red.dt_min) {
+        red.dt_min = dt_e;
+        red.dt_element = static_cast<std::int64_t>(e);
+      }
+
+      // f_iI = -(sigma_ij - q delta_ij) b_jI   (b = V B)
+      const double s0 = stress[0 * kLanes + l], s1 = stress[1 * kLanes + l];
+      const double s2 = stress[2 * kLanes + l], s3 = stress[3 * kLanes + l];
+      const double s4 = stress[4 * kLanes + l], s5 = stress[5 * kLanes + l];
+      const double sxx = s0 - q, syy = s1 - q, szz = s2 - q;
+      for (int a = 0; a < 8; ++a) {
+        f[a][0] = -(sxx * b[a][0] + s3 * b[a][1] + s5 * b[a][2]);
+        f[a][1] = -(s3 * b[a][0] + syy * b[a][1] + s4 * b[a][2]);
+        f[a][2] = -(s5 * b[a][0] + s4 * b[a][1] + szz * b[a][2]);
+      }
+
+      // Hourglass control (Flanagan & Belytschko 1981): rates qdot_im = sum_I v_iI gamma_mI.
+      if (qh > 0.0) {
+        double g[4][8];
+        hex8_hourglass_vectors(x, b, 1.0 / vol, orthogonal, g);
+        // Velocities by component, so that each rate is a contiguous dot product of length 8.
+        double vt[3][8];
+        for (int a = 0; a < 8; ++a)
+          for (int i = 0; i < 3; ++i) vt[i][a] = v[a][i];
+        double qdot[3][4];
+        for (int i = 0; i < 3; ++i)
+          for (int m = 0; m < 4; ++m) {
+            double sum = 0.0;
+            for (int a = 0; a < 8; ++a) sum += vt[i][a] * g[m][a];
+            qdot[i][m] = sum;
+          }
+        double hq[3][4];
+        double power = 0.0;
+        if (!stiffness) {
+          // Viscous (IHQ 1-3): f = -a_h qdot gamma, a_h = QH rho c V^(2/3) / 4 (LS-DYNA theory
+          // manual, section 3.2).
+          const double ah = 0.25 * qh * rho * c * cube_root(vol * vol);
+          for (int i = 0; i < 3; ++i)
+            for (int m = 0; m < 4; ++m) {
+              hq[i][m] = ah * qdot[i][m];
+              power += hq[i][m] * qdot[i][m];
+            }
+        } else {
+          // Stiffness (IHQ 4-5): q += dt qdot, f = -k_h q gamma with k_h = QH (K + 4G/3)
+          // V^(1/3)/4, the elastic counterpart of the viscous coefficient (a_h c / L).
+          const double kh = 0.25 * qh * modulus * cube_root(vol);
+          double* hg = st.hourglass.batch(bt);
+          for (int i = 0; i < 3; ++i)
+            for (int m = 0; m < 4; ++m) {
+              // Work of the mid-step force: k (q^n + q^{n+1})/2 . dq = d(k q^2 / 2), exact for
+              // the spring (the end-of-step force would over-count k dq^2 / 2 every cycle).
+              double& h = hg[(4 * i + m) * kLanes + l];
+              const double q_old = h;
+              h += dt * qdot[i][m];
+              hq[i][m] = kh * h;
+              power += kh * 0.5 * (q_old + h) * qdot[i][m];
+            }
+        }
+        for (int a = 0; a < 8; ++a)
+          for (int i = 0; i < 3; ++i)
+            f[a][i] -=
+                hq[i][0] * g[0][a] + hq[i][1] * g[1][a] + hq[i][2] * g[2][a] + hq[i][3] * g[3][a];
+        red.d_hourglass += power * dt;
+      }
+
+      double* out = corner + 24 * e;
+      for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i) out[3 * a + i] = f[a][i];
+    }
+  }
+  return red;
+}
+
+} // namespace
+
+ElementReduction hex8_forces(const material::Law& law, const SolidControls& controls,
+                             std::span<const std::int32_t> conn, std::size_t count,
+                             const NodalFields& nodes, double dt, std::size_t batch_begin,
+                             std::size_t batch_end, ElementState& state, double* corner) {
+  return std::visit(
+      [&](const auto& m) {
+        return forces(m, controls, conn, count, nodes, dt, batch_begin, batch_end, state, corner);
+      },
+      law);
+}
+
+} // namespace crumple::element

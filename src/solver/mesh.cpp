@@ -1,0 +1,48 @@
+#include "solver/mesh.hpp"
+
+#include "core/error.hpp"
+#include "element/hex8.hpp"
+
+#include <limits>
+
+namespace crumple::solver {
+
+double reference_volume(const Mesh& mesh, const ElementBlock& b, std::size_t e) {
+  switch (b.type) {
+  case element::ElementType::Hex8: {
+    double x[8][3];
+    reference_coordinates(mesh, b, e, x);
+    return element::hex8_volume(x);
+  }
+  }
+  return 0.0;
+}
+
+CornerAssembly CornerAssembly::build(const Mesh& mesh) {
+  CornerAssembly a;
+  a.block_base.assign(mesh.blocks.size(), std::numeric_limits<std::size_t>::max());
+  for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) {
+    const ElementBlock& b = mesh.blocks[bi];
+    if (b.rigid) continue; // no element forces in rigid bodies
+    a.block_base[bi] = a.corners;
+    a.corners += b.conn.size();
+  }
+  if (a.corners > std::numeric_limits<std::uint32_t>::max())
+    throw RunError("the model has more element corners than this build assembles (2^32)");
+  a.offset.assign(mesh.num_nodes() + 1, 0);
+  for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi)
+    if (!mesh.blocks[bi].rigid)
+      for (const Index n : mesh.blocks[bi].conn) ++a.offset[n + 1];
+  for (std::size_t i = 0; i < mesh.num_nodes(); ++i) a.offset[i + 1] += a.offset[i];
+  a.list.resize(a.corners);
+  std::vector<std::int64_t> fill(a.offset.begin(), a.offset.end() - 1);
+  for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) {
+    const ElementBlock& b = mesh.blocks[bi];
+    if (b.rigid) continue;
+    for (std::size_t k = 0; k < b.conn.size(); ++k)
+      a.list[fill[b.conn[k]]++] = static_cast<std::uint32_t>(a.block_base[bi] + k);
+  }
+  return a;
+}
+
+} // namespace crumple::solver
