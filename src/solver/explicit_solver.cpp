@@ -171,6 +171,7 @@ bool Solver::finished() const {
 
 void Solver::step() {
   initialize();
+  if (finished()) return;
   auto& step = state_.step;
   // Step size: the elements' stable step, landing exactly on ENDTIM.
   state_.dt = std::min(tssfac_ * step.dt_stable, end_time() - state_.time);

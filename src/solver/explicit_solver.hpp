@@ -55,7 +55,8 @@ public:
   /// energy balance starts (ratio exactly 1). Idempotent; run() and step() call it.
   void initialize();
   /// One cycle of the algorithm from the synchronized state t^n to t^{n+1}: the step size,
-  /// v^{n+1/2}, x^{n+1}, f^{n+1}, v^{n+1}. Throws RunError on error termination.
+  /// v^{n+1/2}, x^{n+1}, f^{n+1}, v^{n+1}. Throws RunError on error termination; does nothing
+  /// once finished().
   void step();
   /// Whether ENDTIM or ENDCYC has been reached.
   bool finished() const;
