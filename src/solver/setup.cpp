@@ -1,10 +1,12 @@
 #include "solver/setup.hpp"
 
 #include "element/element_type.hpp"
+#include "element/hex8.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 
 namespace crumple::solver {
 namespace {
@@ -82,6 +84,35 @@ const model::Curve* curve_of(const std::map<model::Id, model::Curve>& curves, mo
   if (c == curves.end())
     throw InputError(pos, field, "curve " + std::to_string(id) + " is not defined");
   return &c->second;
+}
+
+std::string number(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+/// The last element of block b must be one its type can integrate: distinct nodes (wedges and
+/// tets written as hexes with repeated nodes are not supported yet) and a positive Jacobian at
+/// every 2x2x2 Gauss point in the reference configuration.
+void check_geometry(const Mesh& mesh, const ElementBlock& b, std::size_t e, const SourcePos& pos) {
+  const auto nodes = b.nodes(e);
+  const std::string eid = std::to_string(b.element_id[e]);
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (nodes[i] == nodes[j])
+        throw InputError(pos, "N" + std::to_string(i + 1) + " of *ELEMENT_SOLID",
+                         "degenerate element " + eid + ": node " +
+                             std::to_string(mesh.node_id[nodes[i]]) + " appears as N" +
+                             std::to_string(j + 1) + " and N" + std::to_string(i + 1) +
+                             " (only 8-node hexahedra are supported)");
+  double x[8][3];
+  reference_coordinates(mesh, b, e, x);
+  const double det = element::hex8_min_gauss_jacobian(x);
+  if (!(det > 0))
+    throw InputError(pos, "N1-N8 of *ELEMENT_SOLID",
+                     "inverted or degenerate element " + eid + " (min det J = " + number(det) +
+                         ")");
 }
 
 /// Key of a face independent of node order and start.
@@ -236,30 +267,47 @@ Setup build_setup(const model::Model& model) {
       b.element_id.push_back(model.solids.id[e]);
       for (model::Id nid : model.solids.nodes[e])
         b.conn.push_back(node_of(s, nid, model.solids.pos[e], "N"));
+      check_geometry(mesh, b, b.size() - 1, model.solids.pos[e]);
     }
     mesh.num_elements += static_cast<std::int64_t>(b.size());
     mesh.blocks.push_back(std::move(b));
   }
 
-  // Constraints: *NODE TC codes and *BOUNDARY_SPC as fixed velocity components.
+  // Constraints: *NODE TC codes and *BOUNDARY_SPC as fixed velocity components (rotational
+  // components where the nodes carry rotations; a solid's node has none, as in LS-DYNA).
+  const int dofs = mesh.rotations ? 6 : 3;
+  std::map<std::pair<Index, int>, const SourcePos*> fixed_at;
   std::set<std::pair<Index, int>> fixed;
   static constexpr bool tc_mask[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
                                          {1, 1, 0}, {0, 1, 1}, {1, 0, 1}, {1, 1, 1}};
+  static const SourcePos no_pos;
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     const int tc = nodes.tc.empty() ? 0 : nodes.tc[k];
+    const int rc = nodes.rc.empty() ? 0 : nodes.rc[k];
     const Index i = s.node_index.at(nodes.id[k]);
-    for (int d = 0; d < 3; ++d)
-      if (tc > 0 && tc < 8 && tc_mask[tc][d]) fixed.insert({i, d});
+    const SourcePos& pos = k < nodes.pos.size() ? nodes.pos[k] : no_pos;
+    for (int d = 0; d < 3; ++d) {
+      if (tc > 0 && tc < 8 && tc_mask[tc][d]) fixed_at.emplace(std::pair{i, d}, &pos);
+      if (mesh.rotations && rc > 0 && rc < 8 && tc_mask[rc][d])
+        fixed_at.emplace(std::pair{i, 3 + d}, &pos);
+    }
   }
   for (const auto& spc : model.spcs) {
     std::vector<Index> targets = spc.is_set
                                      ? node_set(model, s, spc.target, spc.pos, "NSID")
                                      : std::vector<Index>{node_of(s, spc.target, spc.pos, "NID")};
-    for (Index n : targets)
-      for (int d = 0; d < 3; ++d)
-        if (spc.dof[d]) fixed.insert({n, d});
+    for (Index n : targets) {
+      for (int d = 0; d < dofs; ++d)
+        if (spc.dof[d]) fixed_at.emplace(std::pair{n, d}, &spc.pos);
+    }
   }
-  for (const auto& [n, d] : fixed) s.motions.push_back({n, d, 0, nullptr, 1.0, 0.0, 1e28});
+  for (const auto& [nd, pos] : fixed_at) {
+    fixed.insert(nd);
+    s.motions.push_back({nd.first, nd.second, 0, nullptr, 1.0, 0.0, 1e28});
+  }
+  // Prescribed nodal motions. LS-DYNA allows one motion per node and component at a time: a
+  // second one whose birth-death window overlaps it, or one on a fixed component, is an error.
+  std::map<std::pair<Index, int>, std::vector<const model::PrescribedMotion*>> prescribed_at;
   for (const auto& pm : model.prescribed) {
     if (pm.is_rigid) continue; // rigid bodies below
     std::vector<Index> targets = pm.is_set
@@ -267,8 +315,23 @@ Setup build_setup(const model::Model& model) {
                                      : std::vector<Index>{node_of(s, pm.target, pm.pos, "NID")};
     const model::Curve* c = curve_of(s.curves, pm.lcid, pm.pos, "LCID");
     if (!c) throw InputError(pm.pos, "LCID", "a prescribed motion needs a curve");
-    for (Index n : targets)
+    for (Index n : targets) {
+      const std::pair key{n, pm.dof - 1};
+      if (const auto f = fixed_at.find(key); f != fixed_at.end())
+        throw InputError(pm.pos, "DOF",
+                         "component " + std::to_string(pm.dof) + " of node " +
+                             std::to_string(mesh.node_id[n]) + " is also fixed (" +
+                             f->second->file + ":" + std::to_string(f->second->line) + ")");
+      for (const auto* other : prescribed_at[key])
+        if (pm.birth <= other->death && other->birth <= pm.death)
+          throw InputError(pm.pos, "DOF",
+                           "component " + std::to_string(pm.dof) + " of node " +
+                               std::to_string(mesh.node_id[n]) +
+                               " already has a prescribed motion at the same time (" +
+                               other->pos.file + ":" + std::to_string(other->pos.line) + ")");
+      prescribed_at[key].push_back(&pm);
       s.motions.push_back({n, pm.dof - 1, pm.vad, c, pm.sf, pm.birth, pm.death});
+    }
   }
 
   // Rigid bodies: one per *MAT_RIGID part, with its CMO/CON1/CON2 constraints and motions.
@@ -294,6 +357,12 @@ Setup build_setup(const model::Model& model) {
         throw InputError(
             pm.pos, "VAD",
             "prescribed rotation angles are not supported; give the angular velocity (VAD 0)");
+      for (const auto& other : body.motions)
+        if (other.dof == dof && pm.birth <= other.death && other.birth <= pm.death)
+          throw InputError(pm.pos, "DOF",
+                           "rigid part " + std::to_string(b.part_id) +
+                               " already has a prescribed motion of this component at the same "
+                               "time");
       body.motions.push_back({dof, pm.vad, c, pm.sf, pm.birth, pm.death});
     }
     s.rigid_bodies.push_back(std::move(body));

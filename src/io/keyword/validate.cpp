@@ -1,8 +1,7 @@
-/// validate_model: cross references, material constants, controls and element geometry.
+/// validate_model: cross references, material constants and controls. Element geometry is the
+/// solver's to check (solver/setup.cpp), as each element type defines it.
 /// Every error points at the card that holds the offending value.
 #include "io/keyword/reader.hpp"
-
-#include "element/hex8.hpp"
 
 #include <fmt/format.h>
 
@@ -43,7 +42,6 @@ public:
     check_rigid_walls();
     check_history();
     check_timestep();
-    check_element_geometry();
   }
 
 private:
@@ -220,10 +218,34 @@ private:
                                "*BOUNDARY_SPC; constrain the body with CMO/CON1/CON2 of "
                                "*MAT_RIGID or with *BOUNDARY_PRESCRIBED_MOTION_RIGID");
     }
+    // *NODE TC codes likewise.
+    const model::Nodes& nodes = m_.nodes;
+    for (std::size_t k = 0; k < nodes.size() && !rigid.empty(); ++k)
+      if (!nodes.tc.empty() && nodes.tc[k] > 0)
+        if (const auto r = rigid.find(nodes.id[k]); r != rigid.end())
+          throw InputError(nodes.pos.at(k), "TC of *NODE",
+                           "node " + std::to_string(nodes.id[k]) + " belongs to rigid part " +
+                               std::to_string(r->second) +
+                               " (*MAT_RIGID): nodes of a rigid body cannot be constrained; "
+                               "constrain the body with CMO/CON1/CON2 of *MAT_RIGID");
     for (const model::PrescribedMotion& p : m_.prescribed) {
       const std::string kw = p.is_rigid ? "*BOUNDARY_PRESCRIBED_MOTION_RIGID"
                              : p.is_set ? "*BOUNDARY_PRESCRIBED_MOTION_SET"
                                         : "*BOUNDARY_PRESCRIBED_MOTION_NODE";
+      // A nodal motion on a rigid body's node would be overridden by the body's motion.
+      if (!p.is_rigid && !rigid.empty()) {
+        const bool known = p.is_set ? m_.node_sets.contains(p.target) : true;
+        const std::vector<Id> single{p.target};
+        const std::vector<Id>& targets =
+            p.is_set && known ? m_.node_sets.at(p.target).nodes : single;
+        for (Id n : targets)
+          if (const auto r = rigid.find(n); r != rigid.end())
+            throw InputError(p.pos, of(p.is_set ? "NSID" : "NID", kw),
+                             "node " + std::to_string(n) + " belongs to rigid part " +
+                                 std::to_string(r->second) +
+                                 " (*MAT_RIGID): the body moves its nodes; prescribe the body's "
+                                 "motion with *BOUNDARY_PRESCRIBED_MOTION_RIGID");
+      }
       if (p.is_rigid) {
         const auto part = m_.parts.find(p.target);
         if (part == m_.parts.end())
@@ -387,33 +409,6 @@ private:
     if (!(t.tssfac > 0 && t.tssfac <= 1))
       throw InputError(t.pos, "TSSFAC of *CONTROL_TIMESTEP",
                        "time step scale factor must be in (0, 1], got " + num(t.tssfac));
-  }
-
-  void check_element_geometry() const {
-    const model::SolidElements& s = m_.solids;
-    for (std::size_t e = 0; e < s.size(); ++e) {
-      const std::string eid = std::to_string(s.id[e]);
-      for (int i = 0; i < 8; ++i)
-        for (int j = 0; j < i; ++j)
-          if (s.nodes[e][i] == s.nodes[e][j])
-            throw InputError(s.pos[e], "N" + std::to_string(i + 1) + " of *ELEMENT_SOLID",
-                             "degenerate element " + eid + ": node " +
-                                 std::to_string(s.nodes[e][i]) + " appears as N" +
-                                 std::to_string(j + 1) + " and N" + std::to_string(i + 1) +
-                                 " (only 8-node hexahedra are supported)");
-      double x[8][3];
-      for (int i = 0; i < 8; ++i) {
-        const std::size_t n = node_.at(s.nodes[e][i]);
-        x[i][0] = m_.nodes.x[n];
-        x[i][1] = m_.nodes.y[n];
-        x[i][2] = m_.nodes.z[n];
-      }
-      const double det = element::hex8_min_gauss_jacobian(x);
-      if (det <= 0)
-        throw InputError(s.pos[e], "N1-N8 of *ELEMENT_SOLID",
-                         "inverted or degenerate element " + eid + " (min det J = " + num(det) +
-                             ")");
-    }
   }
 
   const Model& m_;

@@ -344,36 +344,6 @@ TEST(DeckErrors, CurveWithoutPoints) {
                {"no points"});
 }
 
-TEST(DeckErrors, InvertedElement) {
-  // Top and bottom faces swapped: the mirror image, det J < 0 everywhere.
-  const std::string card = "       1       1       5       6       7       8       1       2"
-                           "       3       4";
-  expect_error(replace_line(cube_deck(), element_card, card), card, "N1-N8 of *ELEMENT_SOLID",
-               {"inverted or degenerate element 1", "min det J = -"});
-}
-
-TEST(DeckErrors, FlatElementIsDegenerate) {
-  // All eight nodes in the plane z = 0 (nodes 5-8 moved down): det J = 0.
-  std::string deck = cube_deck();
-  for (const char* n : {"5", "6", "7", "8"}) {
-    const std::string xy = std::string(n) == "5" || std::string(n) == "8" ? "0.0" : "1.0";
-    const std::string y = std::string(n) == "7" || std::string(n) == "8" ? "1.0" : "0.0";
-    deck = replace_line(deck,
-                        "       " + std::string(n) + "             " + xy + "             " + y +
-                            "             1.0",
-                        "       " + std::string(n) + "             " + xy + "             " + y +
-                            "             0.0");
-  }
-  expect_error(deck, element_card, "N1-N8 of *ELEMENT_SOLID", {"inverted or degenerate element 1"});
-}
-
-TEST(DeckErrors, RepeatedNodeInElement) {
-  const std::string card = "       1       1       1       2       3       4       5       6"
-                           "       7       7";
-  expect_error(replace_line(cube_deck(), element_card, card), card, "N8 of *ELEMENT_SOLID",
-               {"degenerate element 1", "node 7 appears as N7 and N8"});
-}
-
 TEST(DeckErrors, UnsupportedKeyword) {
   const std::string card = "*CONTACT_AUTOMATIC_GENERAL";
   const std::string deck = cube_deck("", card + "\n         1\n");
