@@ -46,8 +46,11 @@ solver::RunOptions run_options(const Options& o) {
 int do_check(const Options& o) {
   const model::Model m = read(o);
   solver::Solver s(m, run_options(o));
+  if (g_interrupt.load()) {
+    fmt::print(stderr, "interrupted\n");
+    return kInterrupted;
+  }
   s.initialize();
-  s.synchronize_velocities();
   print_model_summary(stdout, m, s);
   return kNormal;
 }
@@ -65,8 +68,8 @@ int do_run(const Options& o) {
   std::fflush(stdout);
   Recorder recorder(m, s, outdir);
   Progress progress(stdout, s.end_time());
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  // An interrupt that came while the deck was read or set up stops the run at cycle 0, after the
+  // initial state is written.
   const auto how = s.run(
       [&](const solver::Solver& sv, bool last) {
         recorder.observe(sv, last);
@@ -124,6 +127,10 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? kNormal : kBadInput;
   }
+  // From here on SIGINT and SIGTERM only set the flag the run polls every cycle: a signal that
+  // arrives while the deck is read still ends the job cleanly, with exit code 130.
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   try {
     if (run->parsed()) return do_run(o);
     return do_check(o);

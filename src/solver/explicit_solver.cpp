@@ -217,28 +217,18 @@ Termination Solver::run(const Observer& observer, const std::atomic<bool>* inter
 
 double Solver::kick(double h, double t_target, bool to_full_step) {
   auto& n = state_.nodes;
-  const std::size_t nn = n.x.size();
-  // Free update v += h M^-1 f.
-  for (std::size_t i = 0; i < nn; ++i) {
-    const double m = n.mass[i];
-    if (m <= 0.0) continue;
-    const double inv = h / m;
-    n.vx[i] += inv * (n.fix[i] + n.fex[i] + n.fcx[i]);
-    n.vy[i] += inv * (n.fiy[i] + n.fey[i] + n.fcy[i]);
-    n.vz[i] += inv * (n.fiz[i] + n.fez[i] + n.fcz[i]);
-  }
-  // Velocity boundary conditions. The reaction R = m (v_bc - v_free) / h acts over the half
-  // step while the velocity goes from v_before to v_bc: its work is R h (v_before + v_bc) / 2
-  // (zero for a fixed component).
+  // Free update v += h M^-1 f (and w += h I^-1 m on nodes with rotations).
+  kick_free(n, h);
+  // Velocity boundary conditions, on any of the six components. The reaction
+  // R = m (v_bc - v_free) / h acts over the half step while the velocity goes from v_before to
+  // v_bc: its work is R h (v_before + v_bc) / 2 (zero for a fixed component).
   double work = 0.0;
   for (const DofMotion& bc : setup_.motions) {
     if (t_target < bc.birth || t_target > bc.death) continue;
     const Index i = bc.node;
-    std::vector<double>& v = bc.dof == 0 ? n.vx : bc.dof == 1 ? n.vy : n.vz;
-    const double f = bc.dof == 0   ? n.fix[i] + n.fex[i] + n.fcx[i]
-                     : bc.dof == 1 ? n.fiy[i] + n.fey[i] + n.fcy[i]
-                                   : n.fiz[i] + n.fez[i] + n.fcz[i];
-    const double m = n.mass[i];
+    std::vector<double>& v = velocity_component(n, bc.dof);
+    const double f = force_component(n, bc.dof, i);
+    const double m = inertia_component(n, bc.dof, i);
     const double v_free = v[i];
     const double v_before = m > 0.0 ? v_free - h * f / m : v_free;
     double v_bc = 0.0;
@@ -275,10 +265,7 @@ void Solver::synchronize_velocities() {
   // At t = 0 (h = 0) the kick only applies the velocity conditions to the initial state.
   const double w_bc = kick(h, state_.time, true);
   if (state_.initialized) en.external_work += w_bc;
-  double ke = 0.0;
-  for (std::size_t i = 0; i < nn; ++i)
-    ke += n.mass[i] * (n.vx[i] * n.vx[i] + n.vy[i] * n.vy[i] + n.vz[i] * n.vz[i]);
-  en.kinetic = 0.5 * ke;
+  en.kinetic = kinetic_energy(n);
   for (std::size_t k = 0; k < walls_.size(); ++k)
     en.kinetic += walls_[k].kinetic_energy(state_.walls[k]);
 }

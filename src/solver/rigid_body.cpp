@@ -98,6 +98,12 @@ double RigidBody::kick(State& st, NodalState& n, double h, double t_target, doub
     n.vy[i] = vi[1];
     n.vz[i] = vi[2];
   }
+  if (n.has_rotations()) // nodes with rotational dofs turn with the body
+    for (auto i : nodes) {
+      n.wx[i] = omega[0];
+      n.wy[i] = omega[1];
+      n.wz[i] = omega[2];
+    }
   return work;
 }
 

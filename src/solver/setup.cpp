@@ -273,6 +273,9 @@ Setup build_setup(const model::Model& model) {
     mesh.blocks.push_back(std::move(b));
   }
 
+  for (const auto& b : mesh.blocks)
+    mesh.rotations = mesh.rotations || element::traits(b.type).rotations;
+
   // Constraints: *NODE TC codes and *BOUNDARY_SPC as fixed velocity components (rotational
   // components where the nodes carry rotations; a solid's node has none, as in LS-DYNA).
   const int dofs = mesh.rotations ? 6 : 3;

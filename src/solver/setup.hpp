@@ -16,7 +16,7 @@ namespace crumple::solver {
 /// A velocity boundary condition on one nodal component.
 struct DofMotion {
   Index node = 0;
-  int dof = 0;                         ///< 0 x, 1 y, 2 z
+  int dof = 0;                         ///< 0-2 x, y, z; 3-5 rotations about x, y, z
   int vad = 0;                         ///< 0 velocity, 1 acceleration, 2 displacement (LS-DYNA VAD)
   const model::Curve* curve = nullptr; ///< nullptr: fixed (SPC)
   double sf = 1.0, birth = 0.0, death = 1e28;

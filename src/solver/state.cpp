@@ -16,6 +16,77 @@ void NodalState::resize(std::size_t n, bool rotations) {
     f->assign(rotations ? n : 0, 0.0);
 }
 
+std::vector<double>& velocity_component(NodalState& n, int dof) {
+  switch (dof) {
+  case 0:
+    return n.vx;
+  case 1:
+    return n.vy;
+  case 2:
+    return n.vz;
+  case 3:
+    return n.wx;
+  case 4:
+    return n.wy;
+  default:
+    return n.wz;
+  }
+}
+
+double force_component(const NodalState& n, int dof, std::size_t i) {
+  switch (dof) {
+  case 0:
+    return n.fix[i] + n.fex[i] + n.fcx[i];
+  case 1:
+    return n.fiy[i] + n.fey[i] + n.fcy[i];
+  case 2:
+    return n.fiz[i] + n.fez[i] + n.fcz[i];
+  case 3:
+    return n.mix[i] + n.mex[i];
+  case 4:
+    return n.miy[i] + n.mey[i];
+  default:
+    return n.miz[i] + n.mez[i];
+  }
+}
+
+double inertia_component(const NodalState& n, int dof, std::size_t i) {
+  return dof < 3 ? n.mass[i] : n.inertia[i];
+}
+
+void kick_free(NodalState& n, double h) {
+  const std::size_t nn = n.x.size();
+  // v += h M^-1 f
+  for (std::size_t i = 0; i < nn; ++i) {
+    const double m = n.mass[i];
+    if (m <= 0.0) continue;
+    const double inv = h / m;
+    n.vx[i] += inv * (n.fix[i] + n.fex[i] + n.fcx[i]);
+    n.vy[i] += inv * (n.fiy[i] + n.fey[i] + n.fcy[i]);
+    n.vz[i] += inv * (n.fiz[i] + n.fez[i] + n.fcz[i]);
+  }
+  if (!n.has_rotations()) return;
+  // w += h I^-1 m (lumped, isotropic rotational inertia)
+  for (std::size_t i = 0; i < nn; ++i) {
+    const double j = n.inertia[i];
+    if (j <= 0.0) continue;
+    const double inv = h / j;
+    n.wx[i] += inv * (n.mix[i] + n.mex[i]);
+    n.wy[i] += inv * (n.miy[i] + n.mey[i]);
+    n.wz[i] += inv * (n.miz[i] + n.mez[i]);
+  }
+}
+
+double kinetic_energy(const NodalState& n) {
+  double ke = 0.0;
+  for (std::size_t i = 0; i < n.x.size(); ++i)
+    ke += n.mass[i] * (n.vx[i] * n.vx[i] + n.vy[i] * n.vy[i] + n.vz[i] * n.vz[i]);
+  if (n.has_rotations())
+    for (std::size_t i = 0; i < n.x.size(); ++i)
+      ke += n.inertia[i] * (n.wx[i] * n.wx[i] + n.wy[i] * n.wy[i] + n.wz[i] * n.wz[i]);
+  return 0.5 * ke;
+}
+
 namespace {
 
 constexpr std::string_view kMagic = "crumple state 1";

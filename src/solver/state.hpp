@@ -35,6 +35,19 @@ struct NodalState {
   friend bool operator==(const NodalState&, const NodalState&) = default;
 };
 
+/// Component `dof` of the nodal velocity: 0-2 translations, 3-5 rotations (the rotational
+/// group must exist).
+std::vector<double>& velocity_component(NodalState& n, int dof);
+/// The total force (dof 0-2) or moment (3-5) on node i along `dof`, and the matching mass or
+/// rotational inertia.
+double force_component(const NodalState& n, int dof, std::size_t i);
+double inertia_component(const NodalState& n, int dof, std::size_t i);
+/// The free velocity update v += h M^-1 f of every node with mass and, with the rotational
+/// group, w += h I^-1 m of every node with rotational inertia.
+void kick_free(NodalState& n, double h);
+/// Kinetic energy of translations and rotations, sum over the nodes in index order.
+double kinetic_energy(const NodalState& n);
+
 using BlockState = element::ElementState;
 
 /// The energy balance, kept in one place (THEORY.md section 7).

@@ -241,3 +241,28 @@ TEST(State, ShuffledBlockOf216000ElementsRuns) {
   m.initial_velocities.push_back(iv);
   EXPECT_TRUE(run(m, 1) == run(m, 2));
 }
+
+TEST(State, RotationalDofGroup) {
+  // The optional rotational group of the nodal dof layout: w += h I^-1 m where a node has
+  // rotational inertia, none where it has not (a solid's node), rotations in the kinetic
+  // energy, and the six components addressed alike by the velocity conditions.
+  solver::NodalState n;
+  n.resize(2);
+  EXPECT_FALSE(n.has_rotations());
+  n.resize(2, true);
+  ASSERT_TRUE(n.has_rotations());
+  n.mass = {2.0, 2.0};
+  n.inertia = {0.5, 0.0};
+  n.mix = {1.0, 1.0};
+  n.mez = {0.25, 0.25};
+  n.fex = {4.0, 0.0};
+  solver::kick_free(n, 0.1);
+  EXPECT_DOUBLE_EQ(n.vx[0], 0.2);
+  EXPECT_DOUBLE_EQ(n.wx[0], 0.2);
+  EXPECT_DOUBLE_EQ(n.wz[0], 0.05);
+  EXPECT_EQ(n.wx[1], 0.0) << "no rotational inertia: not integrated";
+  EXPECT_DOUBLE_EQ(solver::kinetic_energy(n), 0.5 * 2.0 * 0.04 + 0.5 * 0.5 * (0.04 + 0.0025));
+  EXPECT_EQ(&solver::velocity_component(n, 4), &n.wy);
+  EXPECT_DOUBLE_EQ(solver::force_component(n, 5, 0), 0.25);
+  EXPECT_DOUBLE_EQ(solver::inertia_component(n, 3, 0), 0.5);
+}
