@@ -9,3 +9,5 @@ target_link_libraries(bench_contact_slabs PRIVATE crumple::solver benchmark::ben
 add_executable(bench_contact_tube bench_contact_tube.cpp)
 target_link_libraries(bench_contact_tube PRIVATE crumple::solver crumple::io benchmark::benchmark)
 target_compile_definitions(bench_contact_tube PRIVATE CRUMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_shuffled_block bench_shuffled_block.cpp)
+target_link_libraries(bench_shuffled_block PRIVATE crumple::solver benchmark::benchmark)

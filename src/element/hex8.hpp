@@ -2,6 +2,7 @@
 /// Eight-node hexahedron with one-point integration (Flanagan & Belytschko, IJNME 17, 1981).
 /// Node order as LS-DYNA *ELEMENT_SOLID: 1-2-3-4 bottom face, 5-6-7-8 above them.
 /// Kernels work on fixed-size stack arrays; nothing here allocates.
+#include <cmath>
 
 namespace crumple::element {
 
@@ -59,7 +60,8 @@ inline double hex8_center_gradient(const double x[8][3], double bm[8][3]) {
   // B_ai = sum_k (xi_ak / 8) (J^-1)_ki with J = sums / 8: the eighths cancel.
   for (int a = 0; a < 8; ++a)
     for (int i = 0; i < 3; ++i)
-      bm[a][i] = hex8_xi[a][0] * ji[0][i] + hex8_xi[a][1] * ji[1][i] + hex8_xi[a][2] * ji[2][i];
+      bm[a][i] = std::fma(hex8_xi[a][0], ji[0][i],
+                          std::fma(hex8_xi[a][1], ji[1][i], hex8_xi[a][2] * ji[2][i]));
   return det / 64.0;
 }
 
@@ -68,8 +70,8 @@ inline void hex8_velocity_gradient(const double v[8][3], const double b[8][3], d
                                    double l[3][3]) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      double s = 0.0;
-      for (int a = 0; a < 8; ++a) s += v[a][i] * b[a][j];
+      double s = v[0][i] * b[0][j];
+      for (int a = 1; a < 8; ++a) s = std::fma(v[a][i], b[a][j], s);
       l[i][j] = s * inv_vol;
     }
 }
@@ -106,7 +108,8 @@ inline void hex8_hourglass_vectors(const double x[8][3], const double b[8][3], d
     }
     const double hx = h[0], hy = h[1], hz = h[2];
     for (int a = 0; a < 8; ++a)
-      g[m][a] = hex8_gamma[m][a] - inv_vol * (hx * b[a][0] + hy * b[a][1] + hz * b[a][2]);
+      g[m][a] =
+          hex8_gamma[m][a] - inv_vol * std::fma(hx, b[a][0], std::fma(hy, b[a][1], hz * b[a][2]));
   }
 }
 

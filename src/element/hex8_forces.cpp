@@ -180,10 +180,12 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
       const double s2 = stress[2 * kLanes + l], s3 = stress[3 * kLanes + l];
       const double s4 = stress[4 * kLanes + l], s5 = stress[5 * kLanes + l];
       const double sxx = s0 - q, syy = s1 - q, szz = s2 - q;
+      // (explicit fused multiply-adds here and below: the rounding is the source's, whatever
+      // the compiler and the machine; the build forbids implicit contraction)
       for (int a = 0; a < 8; ++a) {
-        f[a][0] = -(sxx * b[a][0] + s3 * b[a][1] + s5 * b[a][2]);
-        f[a][1] = -(s3 * b[a][0] + syy * b[a][1] + s4 * b[a][2]);
-        f[a][2] = -(s5 * b[a][0] + s4 * b[a][1] + szz * b[a][2]);
+        f[a][0] = -std::fma(sxx, b[a][0], std::fma(s3, b[a][1], s5 * b[a][2]));
+        f[a][1] = -std::fma(s3, b[a][0], std::fma(syy, b[a][1], s4 * b[a][2]));
+        f[a][2] = -std::fma(s5, b[a][0], std::fma(s4, b[a][1], szz * b[a][2]));
       }
 
       // Hourglass control (Flanagan & Belytschko 1981): rates qdot_im = sum_I v_iI gamma_mI.
@@ -197,8 +199,8 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
         double qdot[3][4];
         for (int i = 0; i < 3; ++i)
           for (int m = 0; m < 4; ++m) {
-            double sum = 0.0;
-            for (int a = 0; a < 8; ++a) sum += vt[i][a] * g[m][a];
+            double sum = vt[i][0] * g[m][0];
+            for (int a = 1; a < 8; ++a) sum = std::fma(vt[i][a], g[m][a], sum);
             qdot[i][m] = sum;
           }
         double hq[3][4];
@@ -230,8 +232,9 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
         }
         for (int a = 0; a < 8; ++a)
           for (int i = 0; i < 3; ++i)
-            f[a][i] -=
-                hq[i][0] * g[0][a] + hq[i][1] * g[1][a] + hq[i][2] * g[2][a] + hq[i][3] * g[3][a];
+            f[a][i] -= std::fma(
+                hq[i][0], g[0][a],
+                std::fma(hq[i][1], g[1][a], std::fma(hq[i][2], g[2][a], hq[i][3] * g[3][a])));
         red.d_hourglass += power * dt;
       }
 

@@ -1,5 +1,9 @@
 #include "model/structured_block.hpp"
 
+#include <algorithm>
+#include <random>
+#include <unordered_map>
+
 namespace crumple::model {
 
 StructuredBlock
@@ -35,6 +39,19 @@ add_structured_block(Model& m, Id pid, int nx, int ny, int nz,
         m.solids.pos.push_back({});
       }
   return b;
+}
+
+void shuffle_ids(Model& m, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<Id> node_ids(m.nodes.id), elem_ids(m.solids.id);
+  std::shuffle(node_ids.begin(), node_ids.end(), rng);
+  std::shuffle(elem_ids.begin(), elem_ids.end(), rng);
+  std::unordered_map<Id, Id> node_map;
+  for (std::size_t i = 0; i < node_ids.size(); ++i) node_map[m.nodes.id[i]] = node_ids[i];
+  m.nodes.id = std::move(node_ids);
+  m.solids.id = std::move(elem_ids);
+  for (auto& conn : m.solids.nodes)
+    for (auto& v : conn) v = node_map.at(v);
 }
 
 } // namespace crumple::model

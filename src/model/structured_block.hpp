@@ -43,4 +43,9 @@ StructuredBlock
 add_structured_block(Model& m, Id pid, int nx, int ny, int nz,
                      const std::function<std::array<double, 3>(int, int, int)>& place);
 
+/// Gives the model's nodes and solid elements their ids in a random order (seeded), the lines
+/// staying where they are, as a mesher may number them: the model is the same, its numbering
+/// scattered.
+void shuffle_ids(Model& m, unsigned seed);
+
 } // namespace crumple::model

@@ -218,16 +218,7 @@ TEST(State, ShuffledBlockOf216000ElementsRuns) {
   model::add_structured_block(m, 1, n, n, n, [](int i, int j, int k) {
     return std::array<double, 3>{1.0 * i, 1.0 * j, 1.0 * k};
   });
-  std::mt19937 rng(11);
-  std::vector<model::Id> node_ids(m.nodes.id), elem_ids(m.solids.id);
-  std::shuffle(node_ids.begin(), node_ids.end(), rng);
-  std::shuffle(elem_ids.begin(), elem_ids.end(), rng);
-  std::unordered_map<model::Id, model::Id> node_map;
-  for (std::size_t i = 0; i < node_ids.size(); ++i) node_map[m.nodes.id[i]] = node_ids[i];
-  m.nodes.id = node_ids;
-  m.solids.id = elem_ids;
-  for (auto& conn : m.solids.nodes)
-    for (auto& v : conn) v = node_map.at(v);
+  model::shuffle_ids(m, 11);
   m.parts[1] = {1, "block", 1, 1, 0, 0, {}};
   m.sections[1] = {1, 1, {}};
   m.materials[1] = model::elastic_material(1, 7.85e-9, 2.1e5, 0.3);
