@@ -138,3 +138,115 @@ TEST(J2Plasticity, CowperSymondsScalesYieldStress) {
   const double factor = 1.0 + std::pow(rate / 40.4, 1.0 / 5.0);
   EXPECT_NEAR(von_mises(s), 250.0 * factor, 1e-9 * 250.0 * factor);
 }
+
+namespace {
+
+constexpr int kStateSize = 16; ///< state variables a point may hold here
+
+/// One batch lane driven under plane stress (sigma_zz = 0) for `steps` steps of rate d; returns
+/// the stress and (through dzz) the last thickness strain rate.
+Sym6 plane_stress_path(const Law& law, const Sym6& d, double dt, int steps, double& dzz) {
+  double dd[6][kLanes] = {}, sn[6][kLanes] = {}, s[6][kLanes] = {};
+  double state_n[kStateSize * kLanes] = {}, state[kStateSize * kLanes] = {};
+  double guess[kLanes] = {};
+  for (int c = 0; c < 6; ++c) dd[c][0] = d[c];
+  for (int k = 0; k < steps; ++k) {
+    PointBatch b;
+    b.count = 1;
+    b.dt = dt;
+    b.d = dd;
+    b.stress_n = sn;
+    b.stress = s;
+    b.state_n = state_n;
+    b.state = state;
+    std::visit([&](const auto& m) { plane_stress_update(m, elastic_constants(law), b, guess); },
+               law);
+    for (int c = 0; c < 6; ++c) sn[c][0] = s[c][0];
+    for (int q = 0; q < kStateSize * kLanes; ++q) state_n[q] = state[q];
+  }
+  dzz = guess[0];
+  return {s[0][0], s[1][0], s[2][0], s[3][0], s[4][0], s[5][0]};
+}
+
+} // namespace
+
+TEST(PlaneStress, ElasticAdapterGivesThePlaneStressModulus) {
+  // sigma_zz = 0 with an in-plane rate (D_xx, D_yy): sigma_xx = E/(1 - nu^2) dt (D_xx + nu D_yy),
+  // and the thickness rate D_zz = -nu/(1 - nu) (D_xx + D_yy) (Hooke's law in plane stress).
+  const Elastic el = Elastic::make(7.85e-9, 210e3, 0.3);
+  const Sym6 d = {1e-3, -2e-4, 0, 3e-4, 0, 0};
+  double dzz = 0;
+  const Sym6 s = plane_stress_path(el, d, 1.0, 1, dzz);
+  const double e = el.young / (1 - el.poisson * el.poisson);
+  EXPECT_NEAR(s[0], e * (d[0] + el.poisson * d[1]), 1e-9 * std::abs(s[0]));
+  EXPECT_NEAR(s[1], e * (d[1] + el.poisson * d[0]), 1e-9 * std::abs(s[0]));
+  EXPECT_EQ(s[2], 0.0);
+  EXPECT_NEAR(s[3], 2 * el.shear * d[3], 1e-9 * std::abs(s[0]));
+  EXPECT_NEAR(dzz, -el.poisson / (1 - el.poisson) * (d[0] + d[1]), 1e-12);
+}
+
+TEST(PlaneStress, J2AdapterReachesTheYieldSurfaceInUniaxialTension) {
+  // A perfectly plastic J2 sheet (plane stress) stretched with the in-plane rates of uniaxial
+  // plastic flow, D_yy = -D_xx / 2, to 1 % strain, far past yield: sigma_zz stays 0, the state
+  // lies on the yield surface (von Mises stress SIGY), and the thickness rate is that of
+  // incompressible plastic flow (Simo & Hughes, Computational Inelasticity, section 3.4).
+  J2Plasticity j;
+  j.elastic = Elastic::make(7.85e-9, 210e3, 0.3);
+  j.sigy = 250.0;
+  const Sym6 d = {1e-3, -5e-4, 0, 0, 0, 0};
+  double dzz = 0;
+  const Sym6 s = plane_stress_path(j, d, 0.1, 100, dzz); // 1 % strain, far past yield
+  EXPECT_NEAR(s[2], 0.0, 1e-9 * j.sigy);
+  EXPECT_NEAR(von_mises(s), j.sigy, 1e-6 * j.sigy);
+  // Incompressible plastic flow: the thickness rate tends to -(D_xx + D_yy).
+  EXPECT_NEAR(dzz, -(d[0] + d[1]), 0.05 * std::abs(d[0] + d[1]));
+}
+
+TEST(PointBatch, BatchEqualsPointUpdateLaneByLaneAndLeavesPaddingAlone) {
+  // The batched update of 5 live lanes (3 padded) with different rates and histories gives each
+  // lane exactly the per-point result, and writes nothing in the padded lanes.
+  const J2Plasticity j = steel(0.5); // mixed hardening: back stress as a declared tensor
+  ASSERT_EQ(j.state_variables().size(), 7u);
+  EXPECT_TRUE(j.state_variables()[1].tensor);
+  double d[6][kLanes] = {}, sn[6][kLanes] = {}, s[6][kLanes] = {};
+  double state_n[7 * kLanes] = {}, state[7 * kLanes];
+  for (double& v : state) v = -99.0;
+  for (auto& row : s)
+    for (double& v : row) v = -99.0;
+  for (int l = 0; l < 5; ++l) {
+    for (int c = 0; c < 6; ++c) {
+      d[c][l] = 1e-3 * (1 + l) * (c == 0 ? 1.0 : c < 3 ? -0.4 : 0.1 * c);
+      sn[c][l] = 20.0 * l * (c == 1 ? 1.0 : 0.0);
+    }
+    state_n[l] = 1e-3 * l;
+  }
+  PointBatch b;
+  b.count = 5;
+  b.dt = 1.0;
+  b.d = d;
+  b.stress_n = sn;
+  b.stress = s;
+  b.state_n = state_n;
+  b.state = state;
+  j.update(b);
+  for (int l = 0; l < kLanes; ++l) {
+    if (l >= 5) {
+      EXPECT_EQ(s[0][l], -99.0) << "padded lane " << l;
+      EXPECT_EQ(state[l], -99.0) << "padded lane " << l;
+      continue;
+    }
+    Sym6 dl, sl, back{};
+    for (int c = 0; c < 6; ++c) {
+      dl[c] = d[c][l];
+      sl[c] = sn[c][l];
+    }
+    History h{state_n[l]};
+    j.update(dl, 1.0, sl, back, h);
+    for (int c = 0; c < 6; ++c) {
+      EXPECT_EQ(s[c][l], sl[c]) << "lane " << l;
+      EXPECT_EQ(state[(1 + c) * kLanes + l], back[c]) << "lane " << l;
+    }
+    EXPECT_EQ(state[l], h.eps_p) << "lane " << l;
+    EXPECT_GT(h.eps_p, state_n[l]) << "lane " << l << " yields";
+  }
+}
