@@ -42,6 +42,8 @@ io::ExodusMesh exodus_mesh(const model::Model& m, const solver::Solver& s) {
     io::ExodusBlock eb;
     eb.id = b.part_id;
     eb.name = b.name;
+    eb.type = std::string(element::traits(b.type).exodus);
+    eb.nodes_per_element = b.nodes_per_element();
     eb.element_ids.assign(b.element_id.begin(), b.element_id.end());
     eb.connectivity.assign(b.conn.begin(), b.conn.end());
     em.blocks.push_back(std::move(eb));

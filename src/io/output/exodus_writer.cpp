@@ -14,8 +14,6 @@ namespace crumple::io {
 
 namespace {
 
-constexpr int nodes_per_hex = 8;
-
 /// Exodus stores ids and connectivity as 32-bit integers in a classic (64-bit offset) file.
 std::vector<int> to_file_ints(std::span<const std::int64_t> values, const char* what,
                               const std::string& path) {
@@ -46,7 +44,9 @@ void check_mesh(const ExodusMesh& mesh) {
   for (const auto& b : mesh.blocks) {
     if (!ids.insert(b.id).second)
       throw std::invalid_argument(fmt::format("ExodusMesh: duplicate block id {}", b.id));
-    if (b.connectivity.size() != nodes_per_hex * b.element_ids.size())
+    if (b.nodes_per_element <= 0 ||
+        b.connectivity.size() !=
+            static_cast<std::size_t>(b.nodes_per_element) * b.element_ids.size())
       throw std::invalid_argument(
           fmt::format("ExodusMesh: block {} has {} elements but {} connectivity entries", b.id,
                       b.element_ids.size(), b.connectivity.size()));
@@ -128,8 +128,9 @@ void ExodusWriter::write_mesh(const ExodusMesh& mesh) {
   std::vector<std::string> block_names;
   for (const auto& b : mesh.blocks) {
     const auto n = static_cast<int64_t>(b.element_ids.size());
-    check(ex_put_block(exoid_, EX_ELEM_BLOCK, b.id, "HEX8", n, nodes_per_hex, 0, 0, 0),
-          "write an element block");
+    check(
+        ex_put_block(exoid_, EX_ELEM_BLOCK, b.id, b.type.c_str(), n, b.nodes_per_element, 0, 0, 0),
+        "write an element block");
     if (n > 0) {
       // LS-DYNA and Exodus number the hexahedron's corners alike; Exodus counts nodes from 1.
       std::vector<int> conn(b.connectivity.size());

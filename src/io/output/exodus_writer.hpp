@@ -8,12 +8,14 @@
 
 namespace crumple::io {
 
-/// One element block (one part) of 8-node hexahedra.
+/// One element block (one part) of one element type.
 struct ExodusBlock {
   std::int64_t id = 0;                   ///< block id in the file (the part id)
   std::string name;                      ///< block name (the part title)
   std::vector<std::int64_t> element_ids; ///< the deck's element ids, one per element
-  std::vector<int> connectivity;         ///< 8 per element, 0-based node indices, LS-DYNA order
+  std::vector<int> connectivity;         ///< nodes_per_element per element, 0-based node indices
+  std::string type = "HEX8";             ///< Exodus II element type
+  int nodes_per_element = 8;
 };
 
 /// The mesh written once at open. Node ids are the deck's ids; x, y, z one value per node.
