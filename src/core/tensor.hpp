@@ -1,6 +1,8 @@
 #pragma once
 /// Small fixed-size tensors for kernels: 3-vectors, 3x3 matrices, symmetric tensors in Voigt order
-/// (xx, yy, zz, xy, yz, zx). Plain aggregates, no heap.
+/// (xx, yy, zz, xy, yz, zx). Plain aggregates, no heap. Products are summed with explicit fused
+/// multiply-adds: the build forbids the compiler's own contraction, so the rounding is the
+/// source's on every machine and in every (scalar or vector) path.
 #include <array>
 #include <cmath>
 
@@ -15,10 +17,11 @@ inline constexpr int voigt_i[6] = {0, 1, 2, 0, 1, 2};
 inline constexpr int voigt_j[6] = {0, 1, 2, 1, 2, 0};
 
 inline double dot(const Vec3& a, const Vec3& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  return std::fma(a[0], b[0], std::fma(a[1], b[1], a[2] * b[2]));
 }
 inline Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  return {std::fma(a[1], b[2], -(a[2] * b[1])), std::fma(a[2], b[0], -(a[0] * b[2])),
+          std::fma(a[0], b[1], -(a[1] * b[0]))};
 }
 inline double norm(const Vec3& a) {
   return std::sqrt(dot(a, a));
@@ -38,7 +41,8 @@ inline double trace(const Sym6& s) {
 }
 /// s : t for symmetric tensors (off-diagonals counted twice).
 inline double ddot(const Sym6& s, const Sym6& t) {
-  return s[0] * t[0] + s[1] * t[1] + s[2] * t[2] + 2.0 * (s[3] * t[3] + s[4] * t[4] + s[5] * t[5]);
+  return std::fma(s[0], t[0], std::fma(s[1], t[1], s[2] * t[2])) +
+         2.0 * std::fma(s[3], t[3], std::fma(s[4], t[4], s[5] * t[5]));
 }
 inline Sym6 deviator(const Sym6& s) {
   const double m = trace(s) / 3.0;

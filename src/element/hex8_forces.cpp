@@ -52,6 +52,7 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
   const int nsv = static_cast<int>(vars.size());
 
   BatchKinematics k;
+  const std::size_t first = batch_begin * kLanes; // corner[0] is this element's
   for (std::size_t bt = batch_begin; bt < batch_end; ++bt) {
     const std::size_t e0 = bt * kLanes;
     const int lanes = static_cast<int>(std::min<std::size_t>(kLanes, count - e0));
@@ -149,7 +150,7 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
     for (int l = 0; l < lanes; ++l) {
       const std::size_t e = e0 + l;
       if (!k.ok[l]) {
-        std::fill(corner + 24 * e, corner + 24 * (e + 1), 0.0);
+        std::fill(corner + 24 * (e - first), corner + 24 * (e - first + 1), 0.0);
         continue;
       }
       const auto& x = k.x[l];
@@ -238,7 +239,7 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
         red.d_hourglass += power * dt;
       }
 
-      double* out = corner + 24 * e;
+      double* out = corner + 24 * (e - first);
       for (int a = 0; a < 8; ++a)
         for (int i = 0; i < 3; ++i) out[3 * a + i] = f[a][i];
     }

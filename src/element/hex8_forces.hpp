@@ -13,7 +13,8 @@ namespace crumple::element {
 /// Batches [batch_begin, batch_end) of a hex8 block with connectivity `conn` (8 per element,
 /// `count` elements) at x^{n+1} with v^{n+1/2} and dt = dt^{n+1/2}. Updates stress, material and
 /// hourglass state and writes each element's corner forces (stress and hourglass) to
-/// corner[24 e + 3 a + i] (element e of the block, its node a, component i): the solver sums them
+/// corner[24 (e - f) + 3 a + i] (element e of the block, f = batch_begin * kLanes the range's
+/// first element, its node a, component i): the solver sums them
 /// per node in a fixed order. With dt = 0 only forces and stable steps are evaluated.
 ElementReduction hex8_forces(const material::Law& law, const SolidControls& controls,
                              std::span<const std::int32_t> conn, std::size_t count,

@@ -147,7 +147,8 @@ Mat3 hughes_winget_rotation(const Vec3& w, double dt) {
   Mat3 r{};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      const double a2 = am[i][0] * am[0][j] + am[i][1] * am[1][j] + am[i][2] * am[2][j];
+      const double a2 =
+          std::fma(am[i][0], am[0][j], std::fma(am[i][1], am[1][j], am[i][2] * am[2][j]));
       r[i][j] = (i == j ? 1.0 : 0.0) + k * (am[i][j] + a2);
     }
   return r;
@@ -158,9 +159,9 @@ void rotate(const Mat3& r, Sym6& s) {
   double rm[3][3];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      rm[i][j] = r[i][0] * m[0][j] + r[i][1] * m[1][j] + r[i][2] * m[2][j];
+      rm[i][j] = std::fma(r[i][0], m[0][j], std::fma(r[i][1], m[1][j], r[i][2] * m[2][j]));
   auto out = [&](int i, int j) {
-    return rm[i][0] * r[j][0] + rm[i][1] * r[j][1] + rm[i][2] * r[j][2];
+    return std::fma(rm[i][0], r[j][0], std::fma(rm[i][1], r[j][1], rm[i][2] * r[j][2]));
   };
   s = {out(0, 0), out(1, 1), out(2, 2), out(0, 1), out(1, 2), out(2, 0)};
 }

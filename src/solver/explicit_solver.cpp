@@ -62,8 +62,17 @@ Solver::Solver(const model::Model& model, RunOptions options)
     for (std::size_t first = 0; first < batches; first += kBatchesPerChunk)
       element_chunks_.push_back({bi, first, std::min(batches, first + kBatchesPerChunk)});
   }
-  corners_ = CornerAssembly::build(mesh);
-  corner_force_.assign(3 * corners_.corners, 0.0);
+  if (pool_->size() > 1) {
+    corners_ = CornerAssembly::build(mesh);
+    corner_force_.assign(3 * corners_.corners, 0.0);
+  } else {
+    // One thread adds each chunk's corners at once: a scratch for the largest chunk.
+    std::size_t most = 0;
+    for (const auto& ch : element_chunks_)
+      most = std::max<std::size_t>(most, mesh.blocks[ch.block].nodes_per_element() * kLanes *
+                                             (ch.batch_end - ch.batch_begin));
+    corner_force_.assign(3 * most, 0.0);
+  }
 
   for (const auto& w : setup_.walls) {
     walls_.emplace_back(w.obstacle, w.params, w.nodes, w.motion);
@@ -307,13 +316,10 @@ void Solver::compute_element_forces() {
   const double dt = state_.dt_prev; // the step that led to x^{n+1}
   const element::NodalFields fields{n.x.data(),  n.y.data(),  n.z.data(),
                                     n.vx.data(), n.vy.data(), n.vz.data()};
-  // Element chunks on any thread, each writing its elements' corner forces; reductions are
-  // combined in chunk order, so the result does not depend on the thread count.
   std::vector<element::ElementReduction> partial(element_chunks_.size());
-  pool_->run(element_chunks_.size(), [&](std::size_t c) {
+  auto element_chunk = [&](std::size_t c, double* corner) {
     const ElementChunk& ch = element_chunks_[c];
     const ElementBlock& b = mesh.blocks[ch.block];
-    double* corner = corner_force_.data() + 3 * corners_.block_base[ch.block];
     switch (b.type) {
     case element::ElementType::Hex8:
       partial[c] =
@@ -321,7 +327,57 @@ void Solver::compute_element_forces() {
                                ch.batch_end, state_.blocks[ch.block], corner);
       break;
     }
-  });
+  };
+  const std::size_t nn = mesh.num_nodes();
+  if (pool_->size() == 1) {
+    // One thread: each chunk's corner forces into a scratch that stays in cache, added to the
+    // nodes at once, chunk after chunk in order. Every node receives its corners in the
+    // canonical order (block, element, local node), so the sums are the ones the threaded path
+    // below makes, bit for bit.
+    std::fill(n.fix.begin(), n.fix.end(), 0.0);
+    std::fill(n.fiy.begin(), n.fiy.end(), 0.0);
+    std::fill(n.fiz.begin(), n.fiz.end(), 0.0);
+    for (std::size_t c = 0; c < element_chunks_.size(); ++c) {
+      element_chunk(c, corner_force_.data());
+      const ElementChunk& ch = element_chunks_[c];
+      const ElementBlock& b = mesh.blocks[ch.block];
+      const std::size_t npe = b.nodes_per_element();
+      const std::size_t first = npe * kLanes * ch.batch_begin;
+      const std::size_t last = std::min(b.conn.size(), npe * kLanes * ch.batch_end);
+      const double* f = corner_force_.data();
+      for (std::size_t k = first; k < last; ++k, f += 3) {
+        const Index i = b.conn[k];
+        n.fix[i] += f[0];
+        n.fiy[i] += f[1];
+        n.fiz[i] += f[2];
+      }
+    }
+  } else {
+    // Element chunks on any thread, each writing its elements' corner forces; then each node
+    // sums its corners in the canonical order of the corner list.
+    pool_->run(element_chunks_.size(), [&](std::size_t c) {
+      const ElementChunk& ch = element_chunks_[c];
+      const std::size_t npe = mesh.blocks[ch.block].nodes_per_element();
+      element_chunk(c, corner_force_.data() +
+                           3 * (corners_.block_base[ch.block] + npe * kLanes * ch.batch_begin));
+    });
+    pool_->run((nn + kNodesPerChunk - 1) / kNodesPerChunk, [&](std::size_t c) {
+      const std::size_t end = std::min(nn, (c + 1) * kNodesPerChunk);
+      const double* cf = corner_force_.data();
+      for (std::size_t i = c * kNodesPerChunk; i < end; ++i) {
+        double fx = 0.0, fy = 0.0, fz = 0.0;
+        for (std::int64_t k = corners_.offset[i]; k < corners_.offset[i + 1]; ++k) {
+          const double* f = cf + 3 * static_cast<std::size_t>(corners_.list[k]);
+          fx += f[0];
+          fy += f[1];
+          fz += f[2];
+        }
+        n.fix[i] = fx;
+        n.fiy[i] = fy;
+        n.fiz[i] = fz;
+      }
+    });
+  }
   element::ElementReduction total;
   std::size_t dt_block = 0, bad_block = 0;
   for (std::size_t c = 0; c < partial.size(); ++c) {
@@ -336,24 +392,6 @@ void Solver::compute_element_forces() {
       << b.element_id[total.bad_element] << " of part " << b.part_id << " at " << where(state_);
     throw RunError(o.str());
   }
-  // f_int_I = sum of node I's corner forces, in the canonical corner order.
-  const std::size_t nn = mesh.num_nodes();
-  pool_->run((nn + kNodesPerChunk - 1) / kNodesPerChunk, [&](std::size_t c) {
-    const std::size_t end = std::min(nn, (c + 1) * kNodesPerChunk);
-    const double* cf = corner_force_.data();
-    for (std::size_t i = c * kNodesPerChunk; i < end; ++i) {
-      double fx = 0.0, fy = 0.0, fz = 0.0;
-      for (std::int64_t k = corners_.offset[i]; k < corners_.offset[i + 1]; ++k) {
-        const double* f = cf + 3 * static_cast<std::size_t>(corners_.list[k]);
-        fx += f[0];
-        fy += f[1];
-        fz += f[2];
-      }
-      n.fix[i] = fx;
-      n.fiy[i] = fy;
-      n.fiz[i] = fz;
-    }
-  });
   state_.energy.internal += total.d_internal;
   state_.energy.hourglass += total.d_hourglass;
   auto& step = state_.step;

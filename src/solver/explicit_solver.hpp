@@ -156,13 +156,14 @@ private:
   std::vector<char> rigid_node_; ///< nodes that move with a rigid body
   /// Work units of the element pass: runs of batches of one block, of a fixed size, run on any
   /// thread. Each element writes its corner forces; each node then sums its corners in the
-  /// canonical order of `corners_`, so the result does not depend on the number of threads.
+  /// canonical order of `corners_` (on one thread: chunk by chunk, as they are made, which is
+  /// the same order), so the result does not depend on the number of threads.
   struct ElementChunk {
     std::size_t block, batch_begin, batch_end;
   };
   std::vector<ElementChunk> element_chunks_;
   CornerAssembly corners_;
-  std::vector<double> corner_force_; ///< 3 per corner, scratch of the element pass
+  std::vector<double> corner_force_; ///< 3 per corner (one thread: per corner of a chunk)
   double tssfac_ = 0.9;
   double dt_min_factor_ = 1e-3;
   PhaseTimes times_;
