@@ -71,9 +71,9 @@ std::vector<std::size_t> exterior_faces(std::span<const std::array<std::int32_t,
 std::vector<Segment> exterior_faces(std::span<const std::int32_t> conn) {
   assert(conn.size() % 8 == 0);
   std::vector<std::array<std::int32_t, 4>> faces;
-  faces.reserve(conn.size() / 8 * hex_faces.size());
+  faces.reserve(conn.size() / 8 * hex8_faces.size());
   for (std::size_t e = 0; e < conn.size() / 8; ++e)
-    for (const auto& f : hex_faces) {
+    for (const auto& f : hex8_faces) {
       std::array<std::int32_t, 4> a{};
       for (int i = 0; i < 4; ++i) a[i] = conn[8 * e + f[i]];
       faces.push_back(a);

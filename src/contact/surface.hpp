@@ -2,6 +2,8 @@
 /// Contact surfaces of solid parts: the exterior faces of a hexahedral mesh as oriented segments,
 /// the nodes they use and their edge neighbours (for tracking a contact point from one segment
 /// to the next, THEORY.md section 5).
+#include "core/hex_topology.hpp"
+
 #include <array>
 #include <cstdint>
 #include <span>
@@ -19,17 +21,6 @@ struct Segment {
   friend bool operator==(const Segment&, const Segment&) = default;
 };
 
-/// Local node numbers of the six faces of a hex in LS-DYNA order (nodes 1-4 the bottom face,
-/// 5-8 above them), each ordered so that its right-hand-rule normal points out of the element.
-inline constexpr std::array<std::array<int, 4>, 6> hex_faces = {{
-    {0, 3, 2, 1}, // bottom
-    {4, 5, 6, 7}, // top
-    {0, 1, 5, 4},
-    {1, 2, 6, 5},
-    {2, 3, 7, 6},
-    {3, 0, 4, 7},
-}};
-
 /// Of the given element faces (node indices, each oriented outward from its element), those that
 /// belong to exactly one element: their positions in `faces`, ascending, and in `segments` the
 /// segment of each. Degenerate faces (repeated nodes) become triangles or are dropped when they
@@ -40,7 +31,7 @@ std::vector<std::size_t> exterior_faces(std::span<const std::array<std::int32_t,
 /// Exterior faces of hexahedra: faces that belong to exactly one element, oriented outward.
 /// `conn` holds 8 node indices per element (LS-DYNA order). Degenerate faces (repeated nodes)
 /// become triangles or are dropped when they have fewer than 3 distinct nodes. Output sorted by
-/// element, then face (hex_faces order).
+/// element, then face (hex8_faces order).
 std::vector<Segment> exterior_faces(std::span<const std::int32_t> conn);
 
 /// Node indices used by the segments, sorted and unique.

@@ -3,6 +3,8 @@
 /// count, integration points, whether its nodes carry rotations, its name in result files and the
 /// faces it contributes to contact surfaces. Everything that used to assume "8 nodes, 3 dofs"
 /// asks here.
+#include "core/hex_topology.hpp"
+
 #include <array>
 #include <cstdint>
 #include <span>
@@ -27,17 +29,6 @@ constexpr ElementTraits traits(ElementType t) {
   }
   return {};
 }
-
-/// Local node numbers of the six faces of a hex in LS-DYNA order (nodes 1-4 the bottom face,
-/// 5-8 above them), each ordered so that its right-hand-rule normal points out of the element.
-inline constexpr std::array<std::array<int, 4>, 6> hex8_faces = {{
-    {0, 3, 2, 1}, // bottom
-    {4, 5, 6, 7}, // top
-    {0, 1, 5, 4},
-    {1, 2, 6, 5},
-    {2, 3, 7, 6},
-    {3, 0, 4, 7},
-}};
 
 /// The faces an element of type t can put on a contact surface, outward normals; a face's
 /// position in this list is its number in the face's stable id.

@@ -68,7 +68,7 @@ TEST(ExteriorFaces, Block3x3x3) {
   // Reference in element, face order: the faces whose centre lies on the block's boundary.
   std::vector<Segment> expected;
   for (std::size_t e = 0; e < b.conn.size() / 8; ++e)
-    for (const auto& f : hex_faces) {
+    for (const auto& f : hex8_faces) {
       Segment s{};
       for (int i = 0; i < 4; ++i) s.n[i] = b.conn[8 * e + f[i]];
       const Vec3 c = centre(b.x, s);
