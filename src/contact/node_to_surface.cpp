@@ -366,7 +366,11 @@ Vec3 NodeToSurface::apply(State& st, const NodalView& view, double t, double dt,
   auto& pairs = st.pairs;
   Vec3 total{};
   if (t < birth_ || t > death_ || dt <= 0.0) {
-    for (auto& p : pairs) p = Pair{};
+    // Outside BT-DT the interface holds no pairs; those it still had end here, compressed.
+    for (auto& p : pairs) {
+      if (p.segment >= 0) st.released_work += 0.5 * p.k * p.delta * p.delta;
+      p = Pair{};
+    }
     return total;
   }
   const NodalPositions pos{view.x, view.y, view.z};
