@@ -76,9 +76,8 @@ Recorder::Recorder(const model::Model& m, solver::Solver& s, const std::filesyst
     schedules[k]->interval = intervals[k];
     schedules[k]->slot = k;
   }
-  const auto& s_ = s;
   exodus_ =
-      std::make_unique<io::ExodusWriter>(files_.partial("results.e").string(), exodus_mesh(m, s_),
+      std::make_unique<io::ExodusWriter>(files_.partial("results.e").string(), exodus_mesh(m, s),
                                          kGlobalVars, kNodalVars, kElementVars);
   glstat_ = std::make_unique<io::CsvWriter>(
       files_.partial("glstat.csv").string(),
