@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace crumple::solver {
 namespace {
@@ -116,6 +117,28 @@ Solver::Solver(const model::Model& model, RunOptions options)
 }
 
 Solver::~Solver() = default;
+
+void Solver::restore(State s) {
+  bool ok = s.nodes.x.size() == state_.nodes.x.size() &&
+            s.nodes.has_rotations() == state_.nodes.has_rotations() &&
+            s.blocks.size() == state_.blocks.size() &&
+            s.rigid_bodies.size() == state_.rigid_bodies.size() &&
+            s.walls.size() == state_.walls.size() && s.contacts.size() == state_.contacts.size();
+  for (std::size_t b = 0; ok && b < s.blocks.size(); ++b)
+    ok = s.blocks[b].stress.size() == state_.blocks[b].stress.size() &&
+         s.blocks[b].material.width() == state_.blocks[b].material.width() &&
+         s.blocks[b].hourglass.size() == state_.blocks[b].hourglass.size();
+  for (std::size_t k = 0; ok && k < s.walls.size(); ++k)
+    ok = s.walls[k].pairs.size() == state_.walls[k].pairs.size();
+  for (std::size_t c = 0; ok && c < s.contacts.size(); ++c) {
+    ok = s.contacts[c].size() == state_.contacts[c].size();
+    for (std::size_t k = 0; ok && k < s.contacts[c].size(); ++k)
+      ok = s.contacts[c][k].pairs.size() == state_.contacts[c][k].pairs.size() &&
+           s.contacts[c][k].excluded.size() == state_.contacts[c][k].excluded.size();
+  }
+  if (!ok) throw std::invalid_argument("Solver::restore: the state is not one of this problem");
+  state_ = std::move(s);
+}
 
 void Solver::exclude_own_elements(contact::NodeToSurface& nts, const ContactSide& side) const {
   // Elements of each slave node: (block << 32) | element, as the segment owners.

@@ -66,7 +66,9 @@ public:
   const State& state() const { return state_; }
   State& mutable_state() { return state_; }
   /// Replaces the state with one of this problem (from serialize / deserialize, or a copy).
-  void restore(State s) { state_ = std::move(s); }
+  /// Throws std::invalid_argument when its shape is not this problem's (nodes, element blocks,
+  /// rigid bodies, walls, contact sides).
+  void restore(State s);
   /// The ids the serialized State is keyed by.
   StateIds state_ids() const;
   double end_time() const { return setup_.termination.endtim; }

@@ -132,6 +132,10 @@ TEST(State, DeserializeRejectsOtherModelsAndTruncatedData) {
   auto other = ids;
   other.node_id.back() += 1;
   EXPECT_THROW(solver::deserialize(bytes, other), std::runtime_error);
+  // A state of another problem is refused by restore.
+  solver::State other_state = s.state();
+  other_state.blocks.pop_back();
+  EXPECT_THROW(s.restore(other_state), std::invalid_argument);
   bytes.pop_back();
   EXPECT_THROW(solver::deserialize(bytes, ids), std::runtime_error);
   EXPECT_THROW(solver::deserialize(std::vector<char>(100, 'x'), ids), std::runtime_error);
