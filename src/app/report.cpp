@@ -148,8 +148,9 @@ void print_run_summary(std::FILE* out, const solver::Solver& s, solver::Terminat
   const auto& e = st.energy;
   fmt::print(out,
              "energies  kinetic {:.6g}  internal {:.6g}  hourglass {:.6g}  contact {:.6g}  "
-             "external work {:.6g}  ratio {:.5f}\n",
-             e.kinetic, e.internal, e.hourglass, e.contact, e.external_work, e.ratio());
+             "rigidwall {:.6g}  external work {:.6g}  ratio {:.5f}\n",
+             e.kinetic, e.internal, e.hourglass, e.contact, e.rigidwall, e.external_work,
+             e.ratio());
   fmt::print(out, "wall time {}  ({} cycles, {} elements)\n", format_duration(wall), st.cycle,
              s.mesh().num_elements);
   const auto& pt = s.phase_times();
