@@ -339,7 +339,8 @@ void Solver::compute_element_forces() {
   const double dt = state_.dt_prev; // the step that led to x^{n+1}
   const element::NodalFields fields{n.x.data(),  n.y.data(),  n.z.data(),
                                     n.vx.data(), n.vy.data(), n.vz.data()};
-  std::vector<element::ElementReduction> partial(element_chunks_.size());
+  auto& partial = partial_;
+  partial.assign(element_chunks_.size(), element::ElementReduction{});
   auto element_chunk = [&](std::size_t c, double* corner) {
     const ElementChunk& ch = element_chunks_[c];
     const ElementBlock& b = mesh.blocks[ch.block];

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <sstream>
 
 namespace crumple::solver {
@@ -180,7 +179,7 @@ ContactSide surface_of_blocks(const Mesh& mesh, const std::vector<std::size_t>& 
 /// axis d within 1e-3 with every node held in d (a quarter model's cut faces would otherwise
 /// meet the other body's coplanar cut faces). The slave nodes are those of the faces left.
 void drop_symmetry_faces(ContactSide& side, const Mesh& mesh,
-                         const std::set<std::pair<Index, int>>& fixed) {
+                         const std::map<std::pair<Index, int>, const SourcePos*>& fixed) {
   ContactSide kept;
   for (std::size_t k = 0; k < side.segments.size(); ++k) {
     const auto& n = side.segments[k].n;
@@ -279,8 +278,7 @@ Setup build_setup(const model::Model& model) {
   // Constraints: *NODE TC codes and *BOUNDARY_SPC as fixed velocity components (rotational
   // components where the nodes carry rotations; a solid's node has none, as in LS-DYNA).
   const int dofs = mesh.rotations ? 6 : 3;
-  std::map<std::pair<Index, int>, const SourcePos*> fixed_at;
-  std::set<std::pair<Index, int>> fixed;
+  std::map<std::pair<Index, int>, const SourcePos*> fixed_at; ///< with the card that fixes it
   static constexpr bool tc_mask[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
                                          {1, 1, 0}, {0, 1, 1}, {1, 0, 1}, {1, 1, 1}};
   static const SourcePos no_pos;
@@ -304,10 +302,8 @@ Setup build_setup(const model::Model& model) {
         if (spc.dof[d]) fixed_at.emplace(std::pair{n, d}, &spc.pos);
     }
   }
-  for (const auto& [nd, pos] : fixed_at) {
-    fixed.insert(nd);
+  for (const auto& [nd, pos] : fixed_at)
     s.motions.push_back({nd.first, nd.second, 0, nullptr, 1.0, 0.0, 1e28});
-  }
   // Prescribed nodal motions. LS-DYNA allows one motion per node and component at a time: a
   // second one whose birth-death window overlaps it, or one on a fixed component, is an error.
   std::map<std::pair<Index, int>, std::vector<const model::PrescribedMotion*>> prescribed_at;
@@ -571,7 +567,8 @@ Setup build_setup(const model::Model& model) {
         return side;
       }
       ContactSide side = surface_of_blocks(mesh, blocks_of(id, type, field), slsfac * sf);
-      if (ci.isym == 1 || model.control_contact.isym == 1) drop_symmetry_faces(side, mesh, fixed);
+      if (ci.isym == 1 || model.control_contact.isym == 1)
+        drop_symmetry_faces(side, mesh, fixed_at);
       return side;
     };
     ContactSetup cs;

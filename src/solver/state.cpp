@@ -8,12 +8,26 @@
 
 namespace crumple::solver {
 
+namespace {
+template <class N>
+auto all_fields(N& n) {
+  return std::array{&n.x,   &n.y,   &n.z,   &n.vx,  &n.vy,  &n.vz,  &n.fix,  &n.fiy,    &n.fiz,
+                    &n.fex, &n.fey, &n.fez, &n.fcx, &n.fcy, &n.fcz, &n.mass, &n.wx,     &n.wy,
+                    &n.wz,  &n.mix, &n.miy, &n.miz, &n.mex, &n.mey, &n.mez,  &n.inertia};
+}
+} // namespace
+
+std::array<std::vector<double>*, 26> NodalState::fields() {
+  return all_fields(*this);
+}
+
+std::array<const std::vector<double>*, 26> NodalState::fields() const {
+  return all_fields(*this);
+}
+
 void NodalState::resize(std::size_t n, bool rotations) {
-  for (auto* f :
-       {&x, &y, &z, &vx, &vy, &vz, &fix, &fiy, &fiz, &fex, &fey, &fez, &fcx, &fcy, &fcz, &mass})
-    f->assign(n, 0.0);
-  for (auto* f : {&wx, &wy, &wz, &mix, &miy, &miz, &mex, &mey, &mez, &inertia})
-    f->assign(rotations ? n : 0, 0.0);
+  const auto all = fields();
+  for (std::size_t k = 0; k < all.size(); ++k) all[k]->assign(k < 16 || rotations ? n : 0, 0.0);
 }
 
 std::vector<double>& velocity_component(NodalState& n, int dof) {
@@ -158,17 +172,11 @@ private:
 };
 
 void write_nodes(Writer& w, const NodalState& n) {
-  for (const auto* f : {&n.x,   &n.y,   &n.z,   &n.vx,  &n.vy,  &n.vz,  &n.fix,  &n.fiy,    &n.fiz,
-                        &n.fex, &n.fey, &n.fez, &n.fcx, &n.fcy, &n.fcz, &n.mass, &n.wx,     &n.wy,
-                        &n.wz,  &n.mix, &n.miy, &n.miz, &n.mex, &n.mey, &n.mez,  &n.inertia})
-    w.vec(*f);
+  for (const auto* f : n.fields()) w.vec(*f);
 }
 
 void read_nodes(Reader& r, NodalState& n) {
-  for (auto* f : {&n.x,   &n.y,   &n.z,   &n.vx,  &n.vy,  &n.vz,  &n.fix,  &n.fiy,    &n.fiz,
-                  &n.fex, &n.fey, &n.fez, &n.fcx, &n.fcy, &n.fcz, &n.mass, &n.wx,     &n.wy,
-                  &n.wz,  &n.mix, &n.miy, &n.miz, &n.mex, &n.mey, &n.mez,  &n.inertia})
-    *f = r.vec<double>();
+  for (auto* f : n.fields()) *f = r.vec<double>();
 }
 
 /// A pair as stored: keyed by the slave node's id and the segment's stable id.

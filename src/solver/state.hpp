@@ -7,6 +7,7 @@
 #include "model/model.hpp"
 #include "solver/rigid_body.hpp"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct NodalState {
   std::vector<double> inertia;       ///< rotational inertia (isotropic, lumped)
   bool has_rotations() const { return !inertia.empty(); }
   void resize(std::size_t n, bool rotations = false);
+  /// Every field: the 16 of the translations, then the 10 of the rotational group.
+  std::array<std::vector<double>*, 26> fields();
+  std::array<const std::vector<double>*, 26> fields() const;
   friend bool operator==(const NodalState&, const NodalState&) = default;
 };
 
