@@ -13,28 +13,8 @@ using namespace crumple;
 
 namespace {
 
-model::Model shuffled_block(int n) {
-  model::Model m;
-  m.deck_file = "bench";
-  model::add_structured_block(m, 1, n, n, n, [](int i, int j, int k) {
-    return std::array<double, 3>{1.0 * i, 1.0 * j, 1.0 * k};
-  });
-  model::shuffle_ids(m, 11);
-  m.parts[1] = {1, "block", 1, 1, 0, 0, {}};
-  m.sections[1] = {1, 1, {}};
-  m.materials[1] = model::elastic_material(1, 7.85e-9, 2.1e5, 0.3);
-  m.termination.endtim = 1.0;
-  m.termination.given = true;
-  model::InitialVelocity iv;
-  iv.v = {0, 0, -1000.0};
-  iv.omega = 100.0;
-  iv.axis = {1, 0, 0};
-  m.initial_velocities.push_back(iv);
-  return m;
-}
-
 void BM_ShuffledBlock(benchmark::State& bs) {
-  const model::Model m = shuffled_block(static_cast<int>(bs.range(0)));
+  const model::Model m = model::shuffled_spinning_block(static_cast<int>(bs.range(0)));
   solver::RunOptions o;
   o.threads = static_cast<int>(bs.range(1));
   solver::Solver s(m, o);

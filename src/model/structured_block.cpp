@@ -54,4 +54,24 @@ void shuffle_ids(Model& m, unsigned seed) {
     for (auto& v : conn) v = node_map.at(v);
 }
 
+Model shuffled_spinning_block(int n) {
+  Model m;
+  m.deck_file = "shuffled";
+  add_structured_block(m, 1, n, n, n, [](int i, int j, int k) {
+    return std::array<double, 3>{1.0 * i, 1.0 * j, 1.0 * k};
+  });
+  shuffle_ids(m, 11);
+  m.parts[1] = {1, "block", 1, 1, 0, 0, {}};
+  m.sections[1] = {1, 1, {}};
+  m.materials[1] = elastic_material(1, 7.85e-9, 2.1e5, 0.3);
+  m.termination.endtim = 1.0;
+  m.termination.given = true;
+  InitialVelocity iv;
+  iv.v = {0, 0, -1000.0};
+  iv.omega = 100.0;
+  iv.axis = {1, 0, 0};
+  m.initial_velocities.push_back(iv);
+  return m;
+}
+
 } // namespace crumple::model

@@ -48,4 +48,10 @@ add_structured_block(Model& m, Id pid, int nx, int ny, int nz,
 /// scattered.
 void shuffle_ids(Model& m, unsigned seed);
 
+/// A cube of n^3 unit hex8 of elastic steel (part 1, mm-t-s units) whose node and element ids
+/// are shuffled (seed 11), moving at 1 m/s along -z and spinning at 100 rad/s about x, with no
+/// contact and ENDTIM 1: a model numbered as a mesher may number it, for the benchmark and the
+/// test of such numberings.
+Model shuffled_spinning_block(int n);
+
 } // namespace crumple::model

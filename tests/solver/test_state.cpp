@@ -216,24 +216,8 @@ TEST(State, ShuffledBlockOf216000ElementsRuns) {
   // A structured block of 60^3 hex8 whose element and node ids are shuffled, as a mesher may
   // number them: it used to fail before cycle 0 (more than 64 colours); it now runs, and its
   // result does not depend on the thread count.
-  model::Model m;
-  m.deck_file = "shuffled";
-  const int n = 60;
-  model::add_structured_block(m, 1, n, n, n, [](int i, int j, int k) {
-    return std::array<double, 3>{1.0 * i, 1.0 * j, 1.0 * k};
-  });
-  model::shuffle_ids(m, 11);
-  m.parts[1] = {1, "block", 1, 1, 0, 0, {}};
-  m.sections[1] = {1, 1, {}};
-  m.materials[1] = model::elastic_material(1, 7.85e-9, 2.1e5, 0.3);
-  m.termination.endtim = 1.0;
+  model::Model m = model::shuffled_spinning_block(60);
   m.termination.endcyc = 3;
-  m.termination.given = true;
-  model::InitialVelocity iv;
-  iv.v = {0, 0, -1000.0};
-  iv.omega = 100.0;
-  iv.axis = {1, 0, 0};
-  m.initial_velocities.push_back(iv);
   EXPECT_TRUE(run(m, 1) == run(m, 2));
 }
 
