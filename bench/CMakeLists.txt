@@ -11,3 +11,5 @@ target_link_libraries(bench_contact_tube PRIVATE crumple::solver crumple::io ben
 target_compile_definitions(bench_contact_tube PRIVATE CRUMPLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(bench_shuffled_block bench_shuffled_block.cpp)
 target_link_libraries(bench_shuffled_block PRIVATE crumple::solver benchmark::benchmark)
+add_executable(bench_shell_plate bench_shell_plate.cpp)
+target_link_libraries(bench_shell_plate PRIVATE crumple::solver crumple::io benchmark::benchmark)

@@ -1,5 +1,8 @@
 #include "app/recorder.hpp"
 
+#include "element/shell_forces.hpp"
+
+#include <algorithm>
 #include <cmath>
 
 namespace crumple::app {
@@ -30,6 +33,63 @@ bool Recorder::due(const Schedule& s, double t, bool last) {
 
 namespace {
 
+const std::vector<std::string> kGlobalVars = {
+    "kinetic_energy", "internal_energy", "hourglass_energy", "contact_energy", "rigidwall_energy",
+    "external_work",  "total_energy",    "energy_ratio",     "time_step"};
+const std::vector<std::string> kNodalVars = {
+    "displacement_x", "displacement_y",  "displacement_z",  "velocity_x",
+    "velocity_y",     "velocity_z",      "acceleration_x",  "acceleration_y",
+    "acceleration_z", "contact_force_x", "contact_force_y", "contact_force_z"};
+/// Every block's variables. A shell's stress is at its mid-surface (interpolated between the
+/// two middle points when NIP is even) and in global axes; its plastic strain is the largest
+/// through the thickness.
+const std::vector<std::string> kElementVars = {"stress_xx", "stress_yy", "stress_zz",
+                                               "stress_xy", "stress_yz", "stress_zx",
+                                               "von_mises", "pressure",  "plastic_strain"};
+/// Shell blocks' own variables: the bottom (first) and top (last) integration points.
+const std::vector<std::string> kShellVars = {
+    "thickness",        "stress_bottom_xx",      "stress_bottom_yy",   "stress_bottom_zz",
+    "stress_bottom_xy", "stress_bottom_yz",      "stress_bottom_zx",   "stress_top_xx",
+    "stress_top_yy",    "stress_top_zz",         "stress_top_xy",      "stress_top_yz",
+    "stress_top_zx",    "plastic_strain_bottom", "plastic_strain_top", "von_mises_bottom",
+    "von_mises_top"};
+/// Nodal variables of meshes whose nodes carry rotations.
+const std::vector<std::string> kRotationVars = {"angular_velocity_x", "angular_velocity_y",
+                                                "angular_velocity_z"};
+
+std::vector<std::string> nodal_variables(const solver::Mesh& mesh) {
+  std::vector<std::string> v = kNodalVars;
+  if (mesh.rotations) v.insert(v.end(), kRotationVars.begin(), kRotationVars.end());
+  return v;
+}
+
+std::vector<std::string> element_variables() {
+  std::vector<std::string> v = kElementVars;
+  v.insert(v.end(), kShellVars.begin(), kShellVars.end());
+  return v;
+}
+
+/// Stress of a shell's integration point p (local axes) in global axes: A^T s A, A the rows
+/// e1, e2, e3.
+Sym6 shell_stress_global(const solver::State& st, const Mat3& axes, std::size_t bi, std::size_t e,
+                         int p) {
+  Mat3 sl{};
+  for (int k = 0; k < 6; ++k) {
+    const double v = st.blocks[bi].stress.at(e, 6 * p + k);
+    sl[voigt_i[k]][voigt_j[k]] = v;
+    sl[voigt_j[k]][voigt_i[k]] = v;
+  }
+  Sym6 out;
+  for (int k = 0; k < 6; ++k) {
+    const int i = voigt_i[k], j = voigt_j[k];
+    double sum = 0.0;
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) sum += axes[a][i] * sl[a][c] * axes[c][j];
+    out[k] = sum;
+  }
+  return out;
+}
+
 io::ExodusMesh exodus_mesh(const model::Model& m, const solver::Solver& s) {
   const solver::Mesh& mesh = s.mesh();
   io::ExodusMesh em;
@@ -46,21 +106,15 @@ io::ExodusMesh exodus_mesh(const model::Model& m, const solver::Solver& s) {
     eb.nodes_per_element = b.nodes_per_element();
     eb.element_ids.assign(b.element_id.begin(), b.element_id.end());
     eb.connectivity.assign(b.conn.begin(), b.conn.end());
+    // Solids have the solid variables; shells those and the shell variables after them.
+    if (b.type != element::ElementType::Shell4) {
+      eb.variables.assign(kElementVars.size() + kShellVars.size(), 0);
+      std::fill(eb.variables.begin(), eb.variables.begin() + kElementVars.size(), 1);
+    }
     em.blocks.push_back(std::move(eb));
   }
   return em;
 }
-
-const std::vector<std::string> kGlobalVars = {
-    "kinetic_energy", "internal_energy", "hourglass_energy", "contact_energy", "rigidwall_energy",
-    "external_work",  "total_energy",    "energy_ratio",     "time_step"};
-const std::vector<std::string> kNodalVars = {
-    "displacement_x", "displacement_y",  "displacement_z",  "velocity_x",
-    "velocity_y",     "velocity_z",      "acceleration_x",  "acceleration_y",
-    "acceleration_z", "contact_force_x", "contact_force_y", "contact_force_z"};
-const std::vector<std::string> kElementVars = {"stress_xx", "stress_yy", "stress_zz",
-                                               "stress_xy", "stress_yz", "stress_zx",
-                                               "von_mises", "pressure",  "plastic_strain"};
 
 } // namespace
 
@@ -76,9 +130,9 @@ Recorder::Recorder(const model::Model& m, solver::Solver& s, const std::filesyst
     schedules[k]->interval = intervals[k];
     schedules[k]->slot = k;
   }
-  exodus_ =
-      std::make_unique<io::ExodusWriter>(files_.partial("results.e").string(), exodus_mesh(m, s),
-                                         kGlobalVars, kNodalVars, kElementVars);
+  exodus_ = std::make_unique<io::ExodusWriter>(files_.partial("results.e").string(),
+                                               exodus_mesh(m, s), kGlobalVars,
+                                               nodal_variables(s.mesh()), element_variables());
   glstat_ = std::make_unique<io::CsvWriter>(
       files_.partial("glstat.csv").string(),
       std::vector<std::string>{"time", "cycle", "dt", "kinetic", "internal", "hourglass", "contact",
@@ -185,7 +239,8 @@ void Recorder::write_frame(const solver::Solver& s) {
   const std::size_t nn = mesh.num_nodes();
   last_frame_time_ = st.time;
   // Nodal fields into one scratch buffer, one slice per variable.
-  scratch_.resize(kNodalVars.size() * nn);
+  const std::size_t num_nodal = nodal_variables(mesh).size();
+  scratch_.resize(num_nodal * nn);
   for (std::size_t i = 0; i < nn; ++i) {
     const double inv_m = n.mass[i] > 0.0 ? 1.0 / n.mass[i] : 0.0;
     const double vals[] = {n.x[i] - mesh.x0[i],
@@ -201,30 +256,75 @@ void Recorder::write_frame(const solver::Solver& s) {
                            n.fcy[i],
                            n.fcz[i]};
     for (std::size_t k = 0; k < kNodalVars.size(); ++k) scratch_[k * nn + i] = vals[k];
+    if (mesh.rotations) {
+      const std::size_t k = kNodalVars.size();
+      scratch_[k * nn + i] = n.wx[i];
+      scratch_[(k + 1) * nn + i] = n.wy[i];
+      scratch_[(k + 2) * nn + i] = n.wz[i];
+    }
   }
   std::vector<std::span<const double>> nodal;
-  for (std::size_t k = 0; k < kNodalVars.size(); ++k)
-    nodal.emplace_back(scratch_.data() + k * nn, nn);
+  for (std::size_t k = 0; k < num_nodal; ++k) nodal.emplace_back(scratch_.data() + k * nn, nn);
 
   std::vector<std::vector<double>> elem_store;
   std::vector<std::vector<std::span<const double>>> element;
   for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) {
     const auto& bs = st.blocks[bi];
     const std::size_t ne = mesh.blocks[bi].size();
-    const int eps_p = material::state_index(mesh.blocks[bi].law, "plastic_strain");
-    std::vector<double> buf(kElementVars.size() * ne);
+    const auto& blk = mesh.blocks[bi];
+    const int eps_p = material::state_index(blk.law, "plastic_strain");
+    const bool shell = blk.type == element::ElementType::Shell4;
+    const std::size_t nvars = kElementVars.size() + (shell ? kShellVars.size() : 0);
+    std::vector<double> buf(nvars * ne);
     for (std::size_t e = 0; e < ne; ++e) {
       Sym6 sg;
-      for (int k = 0; k < 6; ++k) sg[k] = bs.stress.at(e, k);
+      double eps = eps_p >= 0 ? bs.material.at(e, eps_p) : 0.0;
+      if (!shell) {
+        for (int k = 0; k < 6; ++k) sg[k] = bs.stress.at(e, k);
+      } else {
+        const int nip = blk.shell.nip;
+        const int nsv = static_cast<int>(material::state_variables(blk.law).size());
+        double x[4][3];
+        const auto nodes = blk.nodes(e);
+        for (int a = 0; a < 4; ++a) {
+          x[a][0] = n.x[nodes[a]];
+          x[a][1] = n.y[nodes[a]];
+          x[a][2] = n.z[nodes[a]];
+        }
+        Mat3 axes{};
+        if (!element::shell_frame(x, axes)) axes = {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+        const Sym6 bottom = shell_stress_global(st, axes, bi, e, 0);
+        const Sym6 top = shell_stress_global(st, axes, bi, e, nip - 1);
+        const Sym6 lo = shell_stress_global(st, axes, bi, e, (nip - 1) / 2);
+        const Sym6 hi = shell_stress_global(st, axes, bi, e, nip / 2);
+        for (int k = 0; k < 6; ++k) sg[k] = 0.5 * (lo[k] + hi[k]);
+        double eps_bottom = 0.0, eps_top = 0.0;
+        if (eps_p >= 0) {
+          eps_bottom = bs.material.at(e, eps_p);
+          eps_top = bs.material.at(e, (nip - 1) * nsv + eps_p);
+          for (int p = 0; p < nip; ++p) eps = std::max(eps, bs.material.at(e, p * nsv + eps_p));
+        }
+        const std::size_t o = kElementVars.size();
+        buf[o * ne + e] = bs.thickness.at(e, 0);
+        for (int k = 0; k < 6; ++k) {
+          buf[(o + 1 + k) * ne + e] = bottom[k];
+          buf[(o + 7 + k) * ne + e] = top[k];
+        }
+        buf[(o + 13) * ne + e] = eps_bottom;
+        buf[(o + 14) * ne + e] = eps_top;
+        buf[(o + 15) * ne + e] = von_mises(bottom);
+        buf[(o + 16) * ne + e] = von_mises(top);
+      }
       for (int k = 0; k < 6; ++k) buf[k * ne + e] = sg[k];
       buf[6 * ne + e] = von_mises(sg);
       buf[7 * ne + e] = -trace(sg) / 3.0;
-      buf[8 * ne + e] = eps_p >= 0 ? bs.material.at(e, eps_p) : 0.0;
+      buf[8 * ne + e] = eps;
     }
     elem_store.push_back(std::move(buf));
     std::vector<std::span<const double>> spans;
-    for (std::size_t k = 0; k < kElementVars.size(); ++k)
-      spans.emplace_back(elem_store.back().data() + k * ne, ne);
+    for (std::size_t k = 0; k < kElementVars.size() + kShellVars.size(); ++k)
+      spans.emplace_back(k < nvars ? elem_store.back().data() + k * ne : nullptr,
+                         k < nvars ? ne : 0);
     element.push_back(std::move(spans));
   }
   const auto& e = st.energy;

@@ -1,5 +1,7 @@
 #include "app/report.hpp"
 
+#include "element/shell_forces.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
@@ -15,12 +17,84 @@ std::string format_duration(double s) {
   return fmt::format("{}h{:02d}m", total / 3600, (total % 3600) / 60);
 }
 
+namespace {
+
+/// Warping of a quadrilateral: the largest angle (degrees) between the normals of the two
+/// triangles it splits into along either diagonal (0 for a flat element or a triangle).
+double warp_angle(const double (*x)[3]) {
+  auto p = [&](int a) { return Vec3{x[a][0], x[a][1], x[a][2]}; };
+  auto angle = [](const Vec3& a, const Vec3& b) {
+    const double c = dot(a, b) / (norm(a) * norm(b));
+    return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::acos(-1.0);
+  };
+  const double a13 = angle(cross(p(1) - p(0), p(2) - p(0)), cross(p(2) - p(0), p(3) - p(0)));
+  const double a24 = angle(cross(p(2) - p(1), p(3) - p(1)), cross(p(3) - p(1), p(0) - p(1)));
+  return std::max(a13, a24);
+}
+
+/// Shell parts: thickness, area, points through the thickness, the smallest stable step and
+/// the element that sets it, and the elements warped beyond WRPANG.
+void print_shell_parts(std::FILE* out, const model::Model& model, const solver::Mesh& mesh) {
+  bool header = false;
+  for (const auto& b : mesh.blocks) {
+    if (b.type != element::ElementType::Shell4) continue;
+    if (!header) {
+      fmt::print(out, "\nShell parts\n{:>8}  {:>12} {:>12} {:>12}  {:<12} {:>12} {:>10}  {}\n",
+                 "part", "thickness", "(max)", "area", "points", "stable step", "element",
+                 fmt::format("warped > {:g} deg", model.control_shell.wrpang));
+      header = true;
+    }
+    double tmin = 1e300, tmax = 0.0, area = 0.0, dt = 1e300;
+    model::Id governing = 0;
+    std::size_t warped = 0;
+    model::Id worst = 0;
+    double worst_angle = 0.0;
+    const auto& el = material::elastic_constants(b.law);
+    for (std::size_t e = 0; e < b.size(); ++e) {
+      tmin = std::min(tmin, b.thickness[e]);
+      tmax = std::max(tmax, b.thickness[e]);
+      double x[4][3];
+      solver::reference_coordinates(mesh, b, e, x);
+      const auto nodes = b.nodes(e);
+      const bool tri = nodes[2] == nodes[3];
+      const auto g = element::shell_geometry(x, tri);
+      area += g.area;
+      const double dte = element::shell_stable_step(g, el);
+      if (dte < dt) {
+        dt = dte;
+        governing = b.element_id[e];
+      }
+      const double w = tri ? 0.0 : warp_angle(x);
+      if (w > model.control_shell.wrpang) {
+        ++warped;
+        if (w > worst_angle) {
+          worst_angle = w;
+          worst = b.element_id[e];
+        }
+      }
+    }
+    const char* rule = b.shell.rule == element::ThicknessRule::Lobatto ? "Lobatto" : "Gauss";
+    fmt::print(out, "{:>8}  {:>12.6g} {:>12.6g} {:>12.6g}  {:<12} {:>12.6g} {:>10}  {}\n",
+               b.part_id, tmin, tmax, area, fmt::format("{} {}", b.shell.nip, rule), dt, governing,
+               warped
+                   ? fmt::format("{} (worst: element {}, {:.3g} deg)", warped, worst, worst_angle)
+                   : std::string("none"));
+  }
+}
+
+} // namespace
+
 void print_model_summary(std::FILE* out, const model::Model& model, const solver::Solver& s) {
   const auto& mesh = s.mesh();
   fmt::print(out, "Deck      {}\n", model.deck_file);
   if (!model.title.empty()) fmt::print(out, "Title     {}\n", model.title);
-  fmt::print(out, "Nodes     {}\nElements  {} (hex8, one-point)\n", mesh.num_nodes(),
-             mesh.num_elements);
+  std::size_t solids = 0, shells = 0;
+  for (const auto& b : mesh.blocks)
+    (b.type == element::ElementType::Shell4 ? shells : solids) += b.size();
+  std::string kinds;
+  if (solids) kinds = fmt::format("{} hex8 one-point", solids);
+  if (shells) kinds += fmt::format("{}{} Belytschko-Tsay shells", solids ? ", " : "", shells);
+  fmt::print(out, "Nodes     {}\nElements  {} ({})\n", mesh.num_nodes(), mesh.num_elements, kinds);
   fmt::print(out, "\n{:>8}  {:<24} {:>10} {:>14}  {:<30} {}\n", "part", "name", "elements", "mass",
              "material", "hourglass");
   double total_mass = 0.0;
@@ -36,6 +110,7 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
                b.controls.hourglass.ihq, b.controls.hourglass.qh);
   }
   fmt::print(out, "{:>8}  {:<24} {:>10} {:>14.6g}\n", "", "total", mesh.num_elements, total_mass);
+  print_shell_parts(out, model, mesh);
 
   fmt::print(out, "\nMaterials\n");
   for (const auto& [id, m] : model.materials)

@@ -7,8 +7,10 @@
 #include "element/element_type.hpp"
 #include "material/material.hpp"
 
+#include <array>
 #include <cstdint>
 #include <limits>
+#include <span>
 
 namespace crumple::element {
 
@@ -30,19 +32,50 @@ struct SolidControls {
   double q1 = 1.5, q2 = 0.06; ///< bulk viscosity (quadratic, linear)
 };
 
+/// Rule of the integration points through a shell's thickness (*CONTROL_SHELL INTGRD).
+enum class ThicknessRule { Gauss, Lobatto };
+
+/// Largest number of integration points through a shell's thickness (*SECTION_SHELL NIP).
+inline constexpr int kMaxThicknessPoints = 10;
+
+/// Controls of a shell element kernel (*SECTION_SHELL, *CONTROL_SHELL, *HOURGLASS).
+struct ShellControls {
+  int nip = 2;                               ///< points through the thickness, 1-10
+  ThicknessRule rule = ThicknessRule::Gauss; ///< Lobatto needs nip >= 2
+  double shrf = 1.0;                         ///< transverse shear correction factor SHRF
+  bool thickness_update = false;             ///< ISTUPD: thickness follows the membrane strain
+  HourglassControl hourglass;                ///< QH scales the Belytschko-Tsay hourglass
+  /// Positions in [-1, 1] (bottom to top) and weights (sum 2) of the nip points.
+  std::array<double, kMaxThicknessPoints> zeta{}, weight{};
+  /// Sets zeta and weight for nip and rule.
+  void set_rule(int points, ThicknessRule r);
+};
+
+/// Gauss-Legendre (n >= 1) or Gauss-Lobatto (n >= 2) points and weights on [-1, 1], ascending,
+/// to full double precision.
+void quadrature_1d(int n, ThicknessRule rule, double* zeta, double* weight);
+
 /// Largest number of state variables a law may declare per integration point.
 inline constexpr int kMaxStateVariables = 16;
 
 struct ElementState {
   BatchedArray stress;    ///< Cauchy stress at t^n, 6 per integration point (Voigt order)
   BatchedArray material;  ///< the law's declared variables, per integration point
-  BatchedArray hourglass; ///< stiffness-form hourglass displacements (12 per hex), else empty
+  BatchedArray hourglass; ///< hex: stiffness-form hourglass displacements (12), shell: the 5
+                          ///< hourglass resultants; else empty
+  BatchedArray thickness; ///< shell: current thickness (1 per element), else empty
   friend bool operator==(const ElementState&, const ElementState&) = default;
 };
 
-/// The initial state of `count` elements of type t with law `law`.
+/// Integration points per element of type t with these shell controls.
+int integration_points(ElementType t, const ShellControls& shell);
+
+/// The initial state of `count` elements of type t with law `law`; shells start at the given
+/// thickness of each element.
 ElementState make_element_state(ElementType t, const material::Law& law,
-                                const SolidControls& controls, std::size_t count);
+                                const SolidControls& controls, std::size_t count,
+                                const ShellControls& shell = {},
+                                std::span<const double> thickness = {});
 
 /// What a range of elements reports back: a min-reduction for the stable step, sums of energy
 /// increments, and the first element whose volume went non-positive.
@@ -60,6 +93,7 @@ struct ElementReduction {
 struct NodalFields {
   const double *x, *y, *z;
   const double *vx, *vy, *vz;
+  const double *wx = nullptr, *wy = nullptr, *wz = nullptr; ///< angular velocities (shells)
 };
 
 } // namespace crumple::element

@@ -12,7 +12,10 @@
 
 namespace crumple::element {
 
-enum class ElementType { Hex8 };
+enum class ElementType {
+  Hex8,   ///< one-point hexahedron (solid ELFORM 1)
+  Shell4, ///< Belytschko-Lin-Tsay quadrilateral shell, triangles as N3 = N4 (shell ELFORM 2)
+};
 
 struct ElementTraits {
   std::string_view name;   ///< for messages and summaries
@@ -26,9 +29,14 @@ constexpr ElementTraits traits(ElementType t) {
   switch (t) {
   case ElementType::Hex8:
     return {"hex8 one-point", 8, 1, false, "HEX8"};
+  case ElementType::Shell4: // points: one in the plane, NIP through the thickness (per block)
+    return {"Belytschko-Tsay shell", 4, 1, true, "SHELL4"};
   }
   return {};
 }
+
+/// The one face of a shell: its mid-surface, N1-N2-N3-N4 (normal by the right-hand rule).
+inline constexpr std::array<std::array<int, 4>, 1> shell4_faces = {{{0, 1, 2, 3}}};
 
 /// The faces an element of type t can put on a contact surface, outward normals; a face's
 /// position in this list is its number in the face's stable id.
@@ -36,6 +44,8 @@ inline std::span<const std::array<int, 4>> contact_faces(ElementType t) {
   switch (t) {
   case ElementType::Hex8:
     return hex8_faces;
+  case ElementType::Shell4:
+    return shell4_faces;
   }
   return {};
 }

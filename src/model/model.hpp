@@ -33,6 +33,18 @@ struct SolidElements {
   std::size_t size() const { return id.size(); }
 };
 
+/// *ELEMENT_SHELL (_THICKNESS), structure of arrays; triangles have N4 = N3.
+struct ShellElements {
+  std::vector<Id> id;
+  std::vector<Id> part;
+  std::vector<std::array<Id, 4>> nodes;
+  /// _THICKNESS: T1-T4 of each element (empty for elements without; a zero takes the
+  /// section's thickness, as LS-DYNA).
+  std::vector<std::array<double, 4>> thickness;
+  std::vector<SourcePos> pos;
+  std::size_t size() const { return id.size(); }
+};
+
 struct Part {
   Id id = 0;
   std::string title;
@@ -43,6 +55,27 @@ struct Part {
 struct SectionSolid {
   Id id = 0;
   int elform = 1;
+  SourcePos pos;
+};
+
+/// *SECTION_SHELL (cards 1-2).
+struct SectionShell {
+  Id id = 0;
+  int elform = 2;            ///< 0 is read as 2 (Belytschko-Tsay)
+  double shrf = 1;           ///< 0 -> 1
+  int nip = 2;               ///< 0 -> 2
+  double qr = 0;             ///< QR/IRID: 0 Gauss (others rejected)
+  std::array<double, 4> t{}; ///< T1-T4 (T2-T4 default to T1)
+  int nloc = 0;              ///< reference surface: 0 mid (others rejected)
+  SourcePos pos;
+};
+
+/// *CONTROL_SHELL: the fields that change the shell elements.
+struct ControlShell {
+  double wrpang = 20; ///< warping angle (degrees) above which check warns
+  int esort = 0, irnxx = -1, istupd = 0, theory = 2, bwc = 2, miter = 1, proj = 0;
+  int intgrd = 0; ///< 0 Gauss, 1 Lobatto through the thickness
+  bool given = false;
   SourcePos pos;
 };
 
@@ -133,6 +166,8 @@ struct InitialVelocity {
   Id exempt_nodeset = 0; ///< *INITIAL_VELOCITY NSIDEX
   std::array<double, 3> v{};
   std::array<double, 3> v_exempt{};
+  /// Angular velocities (VXR-VZR, VXRE-VZRE): taken by nodes that carry rotations (shells).
+  std::array<double, 3> w{}, w_exempt{};
   double omega = 0; ///< about axis (n) through point (xc)
   std::array<double, 3> xc{}, axis{};
   std::string keyword; ///< as written, e.g. "*INITIAL_VELOCITY_GENERATION" (for messages)
@@ -260,8 +295,11 @@ struct Model {
   std::string deck_file;
   Nodes nodes;
   SolidElements solids;
+  ShellElements shells;
   std::map<Id, Part> parts;
-  std::map<Id, SectionSolid> sections;
+  std::map<Id, SectionSolid> sections; ///< *SECTION_SOLID
+  std::map<Id, SectionShell> shell_sections;
+  ControlShell control_shell;
   std::map<Id, Material> materials;
   std::map<Id, Hourglass> hourglass; ///< *HOURGLASS cards by HGID
   Hourglass control_hourglass;       ///< *CONTROL_HOURGLASS (id 0)

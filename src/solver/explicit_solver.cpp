@@ -1,6 +1,7 @@
 #include "solver/explicit_solver.hpp"
 
 #include "element/hex8_forces.hpp"
+#include "element/shell_forces.hpp"
 #include "solver/prescribed_motion.hpp"
 
 #include <algorithm>
@@ -38,8 +39,13 @@ Solver::Solver(const model::Model& model, RunOptions options)
     n.vx[i] = setup_.v0[3 * i];
     n.vy[i] = setup_.v0[3 * i + 1];
     n.vz[i] = setup_.v0[3 * i + 2];
+    if (mesh.rotations) {
+      n.wx[i] = setup_.w0[3 * i];
+      n.wy[i] = setup_.w0[3 * i + 1];
+      n.wz[i] = setup_.w0[3 * i + 2];
+    }
   }
-  n.mass = lumped_masses(mesh);
+  n.mass = lumped_masses(mesh, mesh.rotations ? &n.inertia : nullptr);
   rigid_ = setup_.rigid_bodies;
   rigid_node_.assign(nn, 0);
   for (auto& body : rigid_) {
@@ -57,7 +63,8 @@ Solver::Solver(const model::Model& model, RunOptions options)
 
   for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) {
     const ElementBlock& b = mesh.blocks[bi];
-    state_.blocks.push_back(element::make_element_state(b.type, b.law, b.controls, b.size()));
+    state_.blocks.push_back(
+        element::make_element_state(b.type, b.law, b.controls, b.size(), b.shell, b.thickness));
     if (b.rigid) continue; // no element forces in rigid bodies
     const std::size_t batches = batch_count(b.size());
     for (std::size_t first = 0; first < batches; first += kBatchesPerChunk)
@@ -66,6 +73,7 @@ Solver::Solver(const model::Model& model, RunOptions options)
   if (pool_->size() > 1) {
     corners_ = CornerAssembly::build(mesh);
     corner_force_.assign(3 * corners_.corners, 0.0);
+    if (mesh.rotations) corner_moment_.assign(3 * corners_.corners, 0.0);
   } else {
     // One thread adds each chunk's corners at once: a scratch for the largest chunk.
     std::size_t most = 0;
@@ -73,6 +81,7 @@ Solver::Solver(const model::Model& model, RunOptions options)
       most = std::max<std::size_t>(most, mesh.blocks[ch.block].nodes_per_element() * kLanes *
                                              (ch.batch_end - ch.batch_begin));
     corner_force_.assign(3 * most, 0.0);
+    if (mesh.rotations) corner_moment_.assign(3 * most, 0.0);
   }
 
   for (const auto& w : setup_.walls) {
@@ -127,7 +136,8 @@ void Solver::restore(State s) {
   for (std::size_t b = 0; ok && b < s.blocks.size(); ++b)
     ok = s.blocks[b].stress.size() == state_.blocks[b].stress.size() &&
          s.blocks[b].material.width() == state_.blocks[b].material.width() &&
-         s.blocks[b].hourglass.size() == state_.blocks[b].hourglass.size();
+         s.blocks[b].hourglass.size() == state_.blocks[b].hourglass.size() &&
+         s.blocks[b].thickness.size() == state_.blocks[b].thickness.size();
   for (std::size_t k = 0; ok && k < s.walls.size(); ++k)
     ok = s.walls[k].pairs.size() == state_.walls[k].pairs.size();
   for (std::size_t c = 0; ok && c < s.contacts.size(); ++c) {
@@ -337,11 +347,16 @@ void Solver::compute_element_forces() {
   const Mesh& mesh = setup_.mesh;
   auto& n = state_.nodes;
   const double dt = state_.dt_prev; // the step that led to x^{n+1}
-  const element::NodalFields fields{n.x.data(),  n.y.data(),  n.z.data(),
-                                    n.vx.data(), n.vy.data(), n.vz.data()};
+  element::NodalFields fields{n.x.data(),  n.y.data(),  n.z.data(),
+                              n.vx.data(), n.vy.data(), n.vz.data()};
+  if (n.has_rotations()) {
+    fields.wx = n.wx.data();
+    fields.wy = n.wy.data();
+    fields.wz = n.wz.data();
+  }
   auto& partial = partial_;
   partial.assign(element_chunks_.size(), element::ElementReduction{});
-  auto element_chunk = [&](std::size_t c, double* corner) {
+  auto element_chunk = [&](std::size_t c, double* corner, double* moment) {
     const ElementChunk& ch = element_chunks_[c];
     const ElementBlock& b = mesh.blocks[ch.block];
     switch (b.type) {
@@ -350,8 +365,14 @@ void Solver::compute_element_forces() {
           element::hex8_forces(b.law, b.controls, b.conn, b.size(), fields, dt, ch.batch_begin,
                                ch.batch_end, state_.blocks[ch.block], corner);
       break;
+    case element::ElementType::Shell4:
+      partial[c] =
+          element::shell_forces(b.law, b.shell, b.conn, b.size(), fields, dt, ch.batch_begin,
+                                ch.batch_end, state_.blocks[ch.block], corner, moment);
+      break;
     }
   };
+  const bool rotations = n.has_rotations();
   const std::size_t nn = mesh.num_nodes();
   if (pool_->size() == 1) {
     // One thread: each chunk's corner forces into a scratch that stays in cache, added to the
@@ -361,8 +382,13 @@ void Solver::compute_element_forces() {
     std::fill(n.fix.begin(), n.fix.end(), 0.0);
     std::fill(n.fiy.begin(), n.fiy.end(), 0.0);
     std::fill(n.fiz.begin(), n.fiz.end(), 0.0);
+    if (rotations) {
+      std::fill(n.mix.begin(), n.mix.end(), 0.0);
+      std::fill(n.miy.begin(), n.miy.end(), 0.0);
+      std::fill(n.miz.begin(), n.miz.end(), 0.0);
+    }
     for (std::size_t c = 0; c < element_chunks_.size(); ++c) {
-      element_chunk(c, corner_force_.data());
+      element_chunk(c, corner_force_.data(), corner_moment_.data());
       const ElementChunk& ch = element_chunks_[c];
       const ElementBlock& b = mesh.blocks[ch.block];
       const std::size_t npe = b.nodes_per_element();
@@ -375,6 +401,14 @@ void Solver::compute_element_forces() {
         n.fiy[i] += f[1];
         n.fiz[i] += f[2];
       }
+      if (!element::traits(b.type).rotations) continue;
+      const double* m = corner_moment_.data();
+      for (std::size_t k = first; k < last; ++k, m += 3) {
+        const Index i = b.conn[k];
+        n.mix[i] += m[0];
+        n.miy[i] += m[1];
+        n.miz[i] += m[2];
+      }
     }
   } else {
     // Element chunks on any thread, each writing its elements' corner forces; then each node
@@ -382,8 +416,8 @@ void Solver::compute_element_forces() {
     pool_->run(element_chunks_.size(), [&](std::size_t c) {
       const ElementChunk& ch = element_chunks_[c];
       const std::size_t npe = mesh.blocks[ch.block].nodes_per_element();
-      element_chunk(c, corner_force_.data() +
-                           3 * (corners_.block_base[ch.block] + npe * kLanes * ch.batch_begin));
+      const std::size_t at = 3 * (corners_.block_base[ch.block] + npe * kLanes * ch.batch_begin);
+      element_chunk(c, corner_force_.data() + at, rotations ? corner_moment_.data() + at : nullptr);
     });
     pool_->run((nn + kNodesPerChunk - 1) / kNodesPerChunk, [&](std::size_t c) {
       const std::size_t end = std::min(nn, (c + 1) * kNodesPerChunk);
@@ -399,6 +433,18 @@ void Solver::compute_element_forces() {
         n.fix[i] = fx;
         n.fiy[i] = fy;
         n.fiz[i] = fz;
+        if (!rotations) continue;
+        const double* cm = corner_moment_.data();
+        double mx = 0.0, my = 0.0, mz = 0.0;
+        for (std::int64_t k = corners_.offset[i]; k < corners_.offset[i + 1]; ++k) {
+          const double* m = cm + 3 * static_cast<std::size_t>(corners_.list[k]);
+          mx += m[0];
+          my += m[1];
+          mz += m[2];
+        }
+        n.mix[i] = mx;
+        n.miy[i] = my;
+        n.miz[i] = mz;
       }
     });
   }

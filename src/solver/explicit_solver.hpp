@@ -165,7 +165,8 @@ private:
   };
   std::vector<ElementChunk> element_chunks_;
   CornerAssembly corners_;
-  std::vector<double> corner_force_; ///< 3 per corner (one thread: per corner of a chunk)
+  std::vector<double> corner_force_;  ///< 3 per corner (one thread: per corner of a chunk)
+  std::vector<double> corner_moment_; ///< as corner_force_, moments (meshes with rotations)
   std::vector<element::ElementReduction> partial_; ///< each chunk's reduction, scratch
   double tssfac_ = 0.9;
   double dt_min_factor_ = 1e-3;

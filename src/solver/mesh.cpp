@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "element/hex8.hpp"
+#include "element/shell_forces.hpp"
 
 #include <limits>
 
@@ -14,8 +15,17 @@ double reference_volume(const Mesh& mesh, const ElementBlock& b, std::size_t e) 
     reference_coordinates(mesh, b, e, x);
     return element::hex8_volume(x);
   }
+  case element::ElementType::Shell4:
+    return reference_area(mesh, b, e) * b.thickness[e];
   }
   return 0.0;
+}
+
+double reference_area(const Mesh& mesh, const ElementBlock& b, std::size_t e) {
+  double x[4][3];
+  reference_coordinates(mesh, b, e, x);
+  const auto nodes = b.nodes(e);
+  return element::shell_geometry(x, nodes[2] == nodes[3]).area;
 }
 
 CornerAssembly CornerAssembly::build(const Mesh& mesh) {

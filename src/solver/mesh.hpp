@@ -24,6 +24,8 @@ struct ElementBlock {
   std::string name;
   material::Law law;
   element::SolidControls controls;
+  element::ShellControls shell;  ///< shells: section, rule through the thickness, hourglass
+  std::vector<double> thickness; ///< shells: initial thickness of each element
   bool rigid = false; ///< a *MAT_RIGID part: no element forces, its nodes move with its body
   std::vector<model::Id> element_id;
   std::vector<Index> conn; ///< nodes_per_element() per element, in the type's node order
@@ -58,8 +60,11 @@ inline void reference_coordinates(const Mesh& mesh, const ElementBlock& b, std::
   }
 }
 
-/// Volume of element e of block b in the reference configuration.
+/// Volume of element e of block b in the reference configuration (a shell's: area times
+/// thickness).
 double reference_volume(const Mesh& mesh, const ElementBlock& b, std::size_t e);
+/// Mid-surface area of shell element e of block b in the reference configuration.
+double reference_area(const Mesh& mesh, const ElementBlock& b, std::size_t e);
 
 /// Canonical assembly of element corner forces: every deformable block writes its elements'
 /// corner forces to one array (3 per corner, block after block); each node sums its corners in

@@ -46,6 +46,12 @@ RigidBody::State RigidBody::initialize(const NodalState& n) {
     const Vec3 vi = {n.vx[i], n.vy[i], n.vz[i]};
     p = p + m * vi;
     l = l + m * cross(r, vi);
+    if (n.has_rotations()) {
+      // A node's own rotational inertia (shells) turns with the body.
+      const double j = n.inertia[i];
+      for (int a = 0; a < 3; ++a) inertia[a][a] += j;
+      l = l + j * Vec3{n.wx[i], n.wy[i], n.wz[i]};
+    }
   }
   st.v = mass > 0.0 ? (1.0 / mass) * p : Vec3{};
   st.omega = solve(inertia, l);
@@ -65,6 +71,8 @@ double RigidBody::kick(State& st, NodalState& n, double h, double t_target, doub
                      n.fiz[i] + n.fez[i] + n.fcz[i]};
     f = f + fi;
     mo = mo + cross(Vec3{n.x[i], n.y[i], n.z[i]} - com, fi);
+    if (n.has_rotations())
+      mo = mo + Vec3{n.mix[i] + n.mex[i], n.miy[i] + n.mey[i], n.miz[i] + n.mez[i]};
   }
   const Vec3 v_before = v, w_before = omega;
   // m dv/dt = F;  I dw/dt = M - w x I w

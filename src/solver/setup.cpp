@@ -2,6 +2,7 @@
 
 #include "element/element_type.hpp"
 #include "element/hex8.hpp"
+#include "element/shell_forces.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -235,16 +236,28 @@ Setup build_setup(const model::Model& model) {
     s.node_index[nodes.id[k]] = static_cast<Index>(i);
   }
 
-  // One block per part, parts in id order, elements in id order within a part.
-  std::map<model::Id, std::vector<std::size_t>> by_part;
-  for (std::size_t e = 0; e < model.solids.size(); ++e) by_part[model.solids.part[e]].push_back(e);
-  for (auto& [pid, elems] : by_part) {
-    std::sort(elems.begin(), elems.end(), [&](std::size_t a, std::size_t b) {
-      return model.solids.id[a] < model.solids.id[b];
-    });
+  // One block per part, parts in id order, elements in id order within a part. A part holds
+  // one element type: its section's (validated).
+  struct PartElements {
+    bool shell = false;
+    std::vector<std::size_t> elems;
+  };
+  std::map<model::Id, PartElements> by_part;
+  for (std::size_t e = 0; e < model.solids.size(); ++e)
+    by_part[model.solids.part[e]].elems.push_back(e);
+  for (std::size_t e = 0; e < model.shells.size(); ++e) {
+    auto& pe = by_part[model.shells.part[e]];
+    pe.shell = true;
+    pe.elems.push_back(e);
+  }
+  for (auto& [pid, pe] : by_part) {
+    auto& elems = pe.elems;
+    const auto& ids = pe.shell ? model.shells.id : model.solids.id;
+    std::sort(elems.begin(), elems.end(),
+              [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
     const model::Part& part = model.parts.at(pid);
     ElementBlock b;
-    b.type = element::ElementType::Hex8;
+    b.type = pe.shell ? element::ElementType::Shell4 : element::ElementType::Hex8;
     b.part_id = pid;
     b.name = part.title.empty() ? "part " + std::to_string(pid) : part.title;
     b.law = make_law(model.materials.at(part.mid), model);
@@ -261,19 +274,60 @@ Setup build_setup(const model::Model& model) {
     b.controls.q1 = q1;
     b.controls.q2 = q2;
     b.element_id.reserve(elems.size());
-    b.conn.reserve(8 * elems.size());
-    for (std::size_t e : elems) {
-      b.element_id.push_back(model.solids.id[e]);
-      for (model::Id nid : model.solids.nodes[e])
-        b.conn.push_back(node_of(s, nid, model.solids.pos[e], "N"));
-      check_geometry(mesh, b, b.size() - 1, model.solids.pos[e]);
+    const int npe = b.nodes_per_element();
+    b.conn.reserve(npe * elems.size());
+    if (!pe.shell) {
+      for (std::size_t e : elems) {
+        b.element_id.push_back(model.solids.id[e]);
+        for (model::Id nid : model.solids.nodes[e])
+          b.conn.push_back(node_of(s, nid, model.solids.pos[e], "N"));
+        check_geometry(mesh, b, b.size() - 1, model.solids.pos[e]);
+      }
+    } else {
+      const model::SectionShell& sec = model.shell_sections.at(part.secid);
+      const bool lobatto = model.control_shell.intgrd == 1 && sec.nip >= 2;
+      b.shell.set_rule(sec.nip,
+                       lobatto ? element::ThicknessRule::Lobatto : element::ThicknessRule::Gauss);
+      b.shell.shrf = sec.shrf;
+      b.shell.thickness_update = model.control_shell.istupd == 1;
+      b.shell.hourglass = b.controls.hourglass;
+      const auto& sh = model.shells;
+      b.thickness.reserve(elems.size());
+      for (std::size_t e : elems) {
+        b.element_id.push_back(sh.id[e]);
+        for (model::Id nid : sh.nodes[e]) b.conn.push_back(node_of(s, nid, sh.pos[e], "N"));
+        // Nodal thicknesses (_THICKNESS, a zero takes the section's), averaged over the
+        // element's distinct corners: its one in-plane point sees their mean.
+        const bool tri = sh.nodes[e][2] == sh.nodes[e][3];
+        double t = 0.0;
+        for (int a = 0; a < (tri ? 3 : 4); ++a) {
+          const double given = e < sh.thickness.size() ? sh.thickness[e][a] : 0.0;
+          t += given != 0.0 ? given : sec.t[a];
+        }
+        t /= tri ? 3.0 : 4.0;
+        if (!(t > 0.0))
+          throw InputError(sec.pos, "T1 of *SECTION_SHELL",
+                           "shell element " + std::to_string(sh.id[e]) + " of part " +
+                               std::to_string(pid) + " has zero thickness (section " +
+                               std::to_string(sec.id) + ")");
+        b.thickness.push_back(t);
+        const double area = reference_area(mesh, b, b.size() - 1);
+        if (!(area > 0.0))
+          throw InputError(sh.pos[e], "N1-N4 of *ELEMENT_SHELL",
+                           "shell element " + std::to_string(sh.id[e]) +
+                               " has no area (collinear or coincident nodes)");
+      }
     }
     mesh.num_elements += static_cast<std::int64_t>(b.size());
     mesh.blocks.push_back(std::move(b));
   }
 
-  for (const auto& b : mesh.blocks)
-    mesh.rotations = mesh.rotations || element::traits(b.type).rotations;
+  std::vector<char> rotation_node(mesh.num_nodes(), 0);
+  for (const auto& b : mesh.blocks) {
+    if (!element::traits(b.type).rotations) continue;
+    mesh.rotations = true;
+    for (Index n : b.conn) rotation_node[n] = 1;
+  }
 
   // Constraints: *NODE TC codes and *BOUNDARY_SPC as fixed velocity components (rotational
   // components where the nodes carry rotations; a solid's node has none, as in LS-DYNA).
@@ -314,8 +368,17 @@ Setup build_setup(const model::Model& model) {
                                      : std::vector<Index>{node_of(s, pm.target, pm.pos, "NID")};
     const model::Curve* c = curve_of(s.curves, pm.lcid, pm.pos, "LCID");
     if (!c) throw InputError(pm.pos, "LCID", "a prescribed motion needs a curve");
+    const int dof = pm.dof <= 3 ? pm.dof - 1 : pm.dof - 2; // 1-3 -> 0-2, 5-7 -> 3-5
+    if (dof >= 3 && pm.vad == 2)
+      throw InputError(
+          pm.pos, "VAD",
+          "prescribed rotation angles are not supported; give the angular velocity (VAD 0)");
     for (Index n : targets) {
-      const std::pair key{n, pm.dof - 1};
+      if (dof >= 3 && !rotation_node[n])
+        throw InputError(pm.pos, "DOF",
+                         "node " + std::to_string(mesh.node_id[n]) +
+                             " has no rotational degrees of freedom (it is on no shell)");
+      const std::pair key{n, dof};
       if (const auto f = fixed_at.find(key); f != fixed_at.end())
         throw InputError(pm.pos, "DOF",
                          "component " + std::to_string(pm.dof) + " of node " +
@@ -329,7 +392,7 @@ Setup build_setup(const model::Model& model) {
                                " already has a prescribed motion at the same time (" +
                                other->pos.file + ":" + std::to_string(other->pos.line) + ")");
       prescribed_at[key].push_back(&pm);
-      s.motions.push_back({n, pm.dof - 1, pm.vad, c, pm.sf, pm.birth, pm.death});
+      s.motions.push_back({n, dof, pm.vad, c, pm.sf, pm.birth, pm.death});
     }
   }
 
@@ -535,6 +598,13 @@ Setup build_setup(const model::Model& model) {
           if (b != block_of_part.end()) out.push_back(b->second);
         }
       }
+      for (std::size_t bi : out)
+        if (mesh.blocks[bi].type == element::ElementType::Shell4)
+          throw InputError(ci.pos, field,
+                           "contact " + std::to_string(ci.id) + ": part " +
+                               std::to_string(mesh.blocks[bi].part_id) +
+                               " is made of shells, and contact with shell surfaces is not "
+                               "supported yet (solids and rigid walls are)");
       return out;
     };
     auto surface = [&](model::Id id, int type, double sf, const char* field) {
@@ -544,7 +614,8 @@ Setup build_setup(const model::Model& model) {
           throw InputError(ci.pos, field, "segment set " + std::to_string(id) + " is not defined");
         // Segments of a set take the stiffness and orientation of the exterior face they are.
         std::vector<std::size_t> all;
-        for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) all.push_back(bi);
+        for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi)
+          if (mesh.blocks[bi].type == element::ElementType::Hex8) all.push_back(bi);
         const ContactSide ext = surface_of_blocks(mesh, all, slsfac * sf);
         std::unordered_map<FaceKey, std::size_t, FaceKeyHash> index;
         for (std::size_t k = 0; k < ext.segments.size(); ++k)
@@ -622,6 +693,7 @@ Setup build_setup(const model::Model& model) {
 
   // Initial velocities, in deck order (later cards win).
   s.v0.assign(3 * mesh.num_nodes(), 0.0);
+  s.w0.assign(mesh.rotations ? 3 * mesh.num_nodes() : 0, 0.0);
   std::map<model::Id, Index> part_block;
   for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) part_block[mesh.blocks[bi].part_id] = bi;
   for (const auto& iv : model.initial_velocities) {
@@ -667,20 +739,41 @@ Setup build_setup(const model::Model& model) {
         v = v + iv.omega * cross(axis, r);
       }
       for (int d = 0; d < 3; ++d) s.v0[3 * n + d] = v[d];
+      if (mesh.rotations) {
+        Vec3 w = exempt[n] ? Vec3{iv.w_exempt[0], iv.w_exempt[1], iv.w_exempt[2]}
+                           : Vec3{iv.w[0], iv.w[1], iv.w[2]};
+        if (iv.omega != 0.0) w = w + iv.omega * axis;
+        for (int d = 0; d < 3; ++d) s.w0[3 * n + d] = w[d];
+      }
     }
   }
   return s;
 }
 
-std::vector<double> lumped_masses(const Mesh& mesh) {
+std::vector<double> lumped_masses(const Mesh& mesh, std::vector<double>* inertia) {
   std::vector<double> m(mesh.num_nodes(), 0.0);
+  if (inertia) inertia->assign(mesh.rotations ? mesh.num_nodes() : 0, 0.0);
   for (const auto& b : mesh.blocks) {
     const double rho = material::elastic_constants(b.law).rho;
     const int npe = b.nodes_per_element();
     for (std::size_t e = 0; e < b.size(); ++e) {
+      const auto nodes = b.nodes(e);
+      if (b.type == element::ElementType::Shell4) {
+        // rho A t / 4 at each corner, rho A t / 3 at each of a triangle's three; rotational
+        // inertia scaled so that the membrane modes keep the stable step.
+        const bool tri = nodes[2] == nodes[3];
+        const double area = reference_area(mesh, b, e);
+        const double share = rho * area * b.thickness[e] / (tri ? 3.0 : 4.0);
+        const double rot = element::shell_rotary_inertia(share, b.thickness[e], area);
+        for (int a = 0; a < (tri ? 3 : 4); ++a) {
+          m[nodes[a]] += share;
+          if (inertia) (*inertia)[nodes[a]] += rot;
+        }
+        continue;
+      }
       // Row-sum lumping of the one-point hex: rho V / 8 at each node.
       const double share = rho * reference_volume(mesh, b, e) / npe;
-      for (const Index n : b.nodes(e)) m[n] += share;
+      for (const Index n : nodes) m[n] += share;
     }
   }
   return m;

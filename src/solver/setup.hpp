@@ -93,14 +93,16 @@ struct Setup {
   std::vector<ContactSetup> contacts;
   std::vector<RigidBody> rigid_bodies; ///< mass and motion set by the solver from the nodes
   std::vector<Index> history_nodes;
-  /// Initial nodal velocities (3 per node).
-  std::vector<double> v0;
+  /// Initial nodal velocities (3 per node) and angular velocities (3 per node, meshes with
+  /// rotations; a generated rigid rotation gives every node its OMEGA n).
+  std::vector<double> v0, w0;
 };
 
 /// Builds everything from a validated model. Throws InputError for what validation cannot see.
 Setup build_setup(const model::Model& model);
 
-/// Nodal lumped masses from the reference geometry, as each element type lumps them.
-std::vector<double> lumped_masses(const Mesh& mesh);
+/// Nodal lumped masses from the reference geometry, as each element type lumps them; with
+/// `inertia`, also the nodes' rotational inertia (when the mesh has rotations, else empty).
+std::vector<double> lumped_masses(const Mesh& mesh, std::vector<double>* inertia = nullptr);
 
 } // namespace crumple::solver

@@ -103,7 +103,7 @@ double kinetic_energy(const NodalState& n) {
 
 namespace {
 
-constexpr std::string_view kMagic = "crumple state 1";
+constexpr std::string_view kMagic = "crumple state 2";
 
 class Writer {
 public:
@@ -204,6 +204,7 @@ std::vector<char> serialize(const State& s, const StateIds& ids) {
     w.batched(b.stress);
     w.batched(b.material);
     w.batched(b.hourglass);
+    w.batched(b.thickness);
   }
   w.vec(s.rigid_bodies);
   w.pod(static_cast<std::uint64_t>(s.walls.size()));
@@ -269,6 +270,7 @@ State deserialize(const std::vector<char>& bytes, const StateIds& ids) {
     b.stress = r.batched();
     b.material = r.batched();
     b.hourglass = r.batched();
+    b.thickness = r.batched();
   }
   s.rigid_bodies = r.vec<RigidBody::State>();
   s.walls.resize(r.pod<std::uint64_t>());

@@ -17,6 +17,7 @@ struct ReadContext {
   const ReadOptions& options;
   std::unordered_map<Id, std::size_t> node_index;  ///< node id -> index in model.nodes
   std::unordered_map<Id, std::size_t> solid_index; ///< element id -> index in model.solids
+  std::unordered_map<Id, std::size_t> shell_index; ///< element id -> index in model.shells
   int rigid_walls_read = 0; ///< *RIGIDWALL_PLANAR keywords read (default ids 1, 2, ...)
   int contacts_read = 0;    ///< *CONTACT_* keywords read (default ids 1, 2, ...)
   /// Per entry of model.geometric_walls, the cards checked once the deck is read
@@ -57,6 +58,8 @@ void read_node(ReadContext& ctx, const Block& block);
 void read_element_solid(ReadContext& ctx, const Block& block);
 void read_part(ReadContext& ctx, const Block& block);
 void read_section_solid(ReadContext& ctx, const Block& block);
+void read_element_shell(ReadContext& ctx, const Block& block);
+void read_section_shell(ReadContext& ctx, const Block& block);
 
 // read_material.cpp
 void read_mat_elastic(ReadContext& ctx, const Block& block);
@@ -101,6 +104,7 @@ void read_ignored(ReadContext& ctx, const Block& block);
 void read_control_termination(ReadContext& ctx, const Block& block);
 void read_control_timestep(ReadContext& ctx, const Block& block);
 void read_control_hourglass(ReadContext& ctx, const Block& block);
+void read_control_shell(ReadContext& ctx, const Block& block);
 void read_control_bulk_viscosity(ReadContext& ctx, const Block& block);
 void read_control_contact(ReadContext& ctx, const Block& block);
 void read_database_ascii(ReadContext& ctx, const Block& block);

@@ -79,6 +79,60 @@ void read_control_hourglass(ReadContext& ctx, const Block& block) {
   cards.expect_end();
 }
 
+/// Card 1 `WRPANG ESORT IRNXX ISTUPD THEORY BWC MITER PROJ`, optional cards 2-4. What Crumple's
+/// shells cannot honour is an error, never dropped.
+void read_control_shell(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef card1[] = {{"WRPANG"}, {"ESORT"}, {"IRNXX"}, {"ISTUPD"},
+                                       {"THEORY"}, {"BWC"},   {"MITER"}, {"PROJ"}};
+  static constexpr FieldDef card2[] = {{"ROTASCL"}, {"INTGRD"},  {"LAMSHT"},  {"CSTYP6"},
+                                       {"TSHELL"},  {"UNUSED6"}, {"UNUSED7"}, {"UNUSED8"}};
+  static constexpr FieldDef card3[] = {{"PSSTUPD"}, {"SIDT4TU"}, {"CNTCO"},   {"ITSFLG"},
+                                       {"IRQUAD"},  {"W-MODE"},  {"STRETCH"}, {"ICRQ"}};
+  static constexpr FieldDef card4[] = {{"NFAIL1"}, {"NFAIL4"},  {"PSNFAIL"}, {"KEEPCS"},
+                                       {"DELFR"},  {"DRCPSID"}, {"DRCPRM"},  {"INTPERR"}};
+  model::ControlShell& cs = ctx.model.control_shell;
+  check_once(cs.pos, block);
+  CardStream cards(block);
+  const Card c = cards.next(card1);
+  cs.given = true;
+  cs.pos = c.pos();
+  cs.wrpang = c.real("WRPANG", 20.0);
+  if (cs.wrpang == 0) cs.wrpang = 20.0;
+  cs.esort = c.integer("ESORT");
+  if (cs.esort < 0 || cs.esort > 2) throw c.unsupported("ESORT", c.text("ESORT"));
+  cs.irnxx = c.integer("IRNXX", -1); // normal update of Hughes-Liu shells: no effect on ELFORM 2
+  cs.istupd = c.integer("ISTUPD");
+  if (cs.istupd != 0 && cs.istupd != 1)
+    throw c.error("ISTUPD", "thickness update " + c.text("ISTUPD") +
+                                " is not supported (0 none, 1 from the membrane strain)");
+  cs.theory = c.integer("THEORY", 2);
+  if (cs.theory == 0) cs.theory = 2;
+  cs.bwc = c.integer("BWC", 2);
+  if (cs.bwc == 0) cs.bwc = 2;
+  if (cs.bwc == 1)
+    throw c.error("BWC", "the Belytschko-Wong-Chiang warping correction (BWC 1) is not supported");
+  cs.miter = c.integer("MITER", 1);
+  if (cs.miter == 0) cs.miter = 1;
+  if (cs.miter != 1 && cs.miter != 2)
+    throw c.error("MITER", "plane-stress plasticity " + c.text("MITER") +
+                               " is not supported (1 and 2: iterated to convergence)");
+  cs.proj = c.integer("PROJ"); // projection of the BWC warping correction: no effect with BWC 2
+  if (const std::optional<Card> c2 = cards.next_optional(card2)) {
+    const double rotascl = c2->real("ROTASCL", 1.0);
+    if (rotascl != 0 && rotascl != 1)
+      throw c2->error("ROTASCL", "scaling the rotary inertia is not supported");
+    cs.intgrd = c2->integer("INTGRD");
+    if (cs.intgrd != 0 && cs.intgrd != 1) throw c2->unsupported("INTGRD", c2->text("INTGRD"));
+    c2->require_defaults("*CONTROL_SHELL card 2", {{"ROTASCL", 1.0}, {"CSTYP6", 1.0}}, {"INTGRD"});
+  }
+  if (const std::optional<Card> c3 = cards.next_optional(card3))
+    // IRQUAD: in-plane rule of 8-node shells; W-MODE: ELFORM 16 warping: no effect here.
+    c3->require_defaults("*CONTROL_SHELL card 3", {}, {"IRQUAD", "W-MODE"});
+  if (const std::optional<Card> c4 = cards.next_optional(card4))
+    c4->require_defaults("*CONTROL_SHELL card 4 (shell failure)", {{"DRCPRM", 1.0}});
+  cards.expect_end();
+}
+
 void read_control_bulk_viscosity(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef layout[] = {{"Q1"}, {"Q2"}, {"TYPE"}, {"BTYPE"}, {"TSTYPE"}};
   CardStream cards(block);

@@ -62,12 +62,9 @@ void read_boundary_prescribed_motion(ReadContext& ctx, const Block& block) {
     pm.is_rigid = is_rigid;
     pm.target = c.positive_id(l[0].name);
     pm.dof = c.integer("DOF");
-    if (is_rigid && !((pm.dof >= 1 && pm.dof <= 3) || (pm.dof >= 5 && pm.dof <= 7)))
+    if (!((pm.dof >= 1 && pm.dof <= 3) || (pm.dof >= 5 && pm.dof <= 7)))
       throw c.error("DOF", "only translations 1 (x), 2 (y), 3 (z) and rotations 5 (x), 6 (y), "
                            "7 (z) are supported, got '" +
-                               c.text("DOF") + "'");
-    if (!is_rigid && (pm.dof < 1 || pm.dof > 3))
-      throw c.error("DOF", "only translations 1 (x), 2 (y), 3 (z) are supported, got '" +
                                c.text("DOF") + "'");
     pm.vad = c.integer("VAD");
     if (pm.vad < 0 || pm.vad > 2)
@@ -105,9 +102,11 @@ void read_initial_velocity(ReadContext& ctx, const Block& block) {
   iv.pos = c.pos();
   const Card v = cards.next(card2);
   iv.v = read_vector(v, "VX", "VY", "VZ");
+  iv.w = read_vector(v, "VXR", "VYR", "VZR");
   if (iv.exempt_nodeset > 0) {
     const Card e = cards.next(card3);
     iv.v_exempt = read_vector(e, "VXE", "VYE", "VZE");
+    iv.w_exempt = read_vector(e, "VXRE", "VYRE", "VZRE");
   }
   cards.expect_end();
   ctx.model.initial_velocities.push_back(std::move(iv));
@@ -123,6 +122,7 @@ void read_initial_velocity_node(ReadContext& ctx, const Block& block) {
     iv.target = model::InitialVelocity::Target::Node;
     iv.id = c.positive_id("NID");
     iv.v = read_vector(c, "VX", "VY", "VZ");
+    iv.w = read_vector(c, "VXR", "VYR", "VZR");
     c.require_zero("ICID", "local coordinate system");
     iv.pos = c.pos();
     ctx.model.initial_velocities.push_back(std::move(iv));

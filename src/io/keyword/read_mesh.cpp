@@ -1,4 +1,4 @@
-/// *NODE, *ELEMENT_SOLID, *PART, *SECTION_SOLID.
+/// *NODE, *ELEMENT_SOLID, *ELEMENT_SHELL, *PART, *SECTION_SOLID, *SECTION_SHELL.
 #include "io/keyword/handlers.hpp"
 
 #include <algorithm>
@@ -95,6 +95,104 @@ void read_element_solid(ReadContext& ctx, const Block& block) {
   }
 }
 
+/// `EID PID N1..N4` (N5-N8 must be blank: 8-node shells are not supported); triangles have
+/// N4 = N3 (a blank N4 is read as N3). _THICKNESS adds a card of nodal thicknesses THIC1-4.
+void read_element_shell(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef layout[] = {{"EID", 8}, {"PID", 8}, {"N1", 8}, {"N2", 8}, {"N3", 8},
+                                        {"N4", 8},  {"N5", 8},  {"N6", 8}, {"N7", 8}, {"N8", 8}};
+  static constexpr FieldDef thickness[] = {
+      {"THIC1", 16}, {"THIC2", 16}, {"THIC3", 16}, {"THIC4", 16}, {"BETA", 16}};
+  const bool with_thickness = block.has_option("THICKNESS");
+  model::ShellElements& s = ctx.model.shells;
+  const std::size_t n = s.size() + (with_thickness ? block.cards.size() / 2 : block.cards.size());
+  reserve_more(s.id, n);
+  reserve_more(s.part, n);
+  reserve_more(s.nodes, n);
+  reserve_more(s.pos, n);
+  for (CardStream cards(block); cards.more();) {
+    const Card c = cards.next(layout);
+    const Id eid = c.positive_id("EID");
+    const auto [it, inserted] = ctx.shell_index.emplace(eid, s.size());
+    if (!inserted) throw duplicate_error(c, "EID", "shell element", eid, s.pos[it->second]);
+    for (std::string_view extra : {"N5", "N6", "N7", "N8"})
+      if (c.id(extra) != 0)
+        throw c.error(extra, "8-node shells are not supported (only 3- and 4-node shells)");
+    std::array<Id, 4> nodes{c.id("N1"), c.id("N2"), c.id("N3"), c.id("N4")};
+    if (nodes[3] == 0) nodes[3] = nodes[2];
+    s.id.push_back(eid);
+    s.part.push_back(c.id("PID"));
+    s.nodes.push_back(nodes);
+    s.pos.push_back(c.pos());
+    if (with_thickness) {
+      const Card t = cards.next(thickness);
+      t.require_zero("BETA", "a material angle (BETA) on a shell");
+      if (s.thickness.size() + 1 < s.size()) s.thickness.resize(s.size() - 1);
+      s.thickness.push_back({t.real("THIC1"), t.real("THIC2"), t.real("THIC3"), t.real("THIC4")});
+    }
+  }
+  if (!s.thickness.empty()) s.thickness.resize(s.size());
+}
+
+/// Card 1 `SECID ELFORM SHRF NIP PROPT QR/IRID ICOMP SETYP`, card 2 `T1-T4 NLOC MAREA IDOF
+/// EDGSET`, repeated for each section of the keyword.
+void read_section_shell(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef card1[] = {{"SECID"}, {"ELFORM"}, {"SHRF"},  {"NIP"},
+                                       {"PROPT"}, {"QR"},     {"ICOMP"}, {"SETYP"}};
+  static constexpr FieldDef card2[] = {{"T1"},   {"T2"},    {"T3"},   {"T4"},
+                                       {"NLOC"}, {"MAREA"}, {"IDOF"}, {"EDGSET"}};
+  CardStream cards(block);
+  while (cards.more()) {
+    if (block.has_option("TITLE")) cards.next_title();
+    const Card c = cards.next(card1);
+    model::SectionShell s;
+    s.id = c.positive_id("SECID");
+    s.elform = c.integer("ELFORM", 2);
+    if (s.elform == 0) s.elform = 2;
+    if (s.elform != 2)
+      throw c.error("ELFORM", "shell formulation " + c.text("ELFORM") +
+                                  " is not supported (only ELFORM 2, Belytschko-Tsay; triangles as "
+                                  "degenerate quadrilaterals)");
+    s.shrf = c.real("SHRF");
+    if (s.shrf == 0) s.shrf = 1.0;
+    if (!(s.shrf > 0))
+      throw c.error("SHRF", "shear correction factor must be positive, got " + c.text("SHRF"));
+    s.nip = c.integer("NIP");
+    if (s.nip == 0) s.nip = 2;
+    if (s.nip < 1 || s.nip > 10)
+      throw c.error("NIP", "through-thickness points must be 1-10, got " + c.text("NIP"));
+    s.qr = c.real("QR");
+    if (s.qr != 0)
+      throw c.error("QR", "integration rule " + c.text("QR") +
+                              " is not supported (only 0, Gauss; Lobatto with INTGRD 1 of "
+                              "*CONTROL_SHELL)");
+    c.require_zero("ICOMP", "composite shells (ICOMP 1)");
+    const int setyp = c.integer("SETYP", 1);
+    if (setyp != 1) throw c.unsupported("SETYP", c.text("SETYP"));
+    const Card t = cards.next(card2);
+    s.t[0] = t.real("T1");
+    for (int k = 1; k < 4; ++k) {
+      static constexpr std::string_view names[4] = {"T1", "T2", "T3", "T4"};
+      s.t[k] = t.real(names[k]);
+      if (s.t[k] == 0) s.t[k] = s.t[0];
+    }
+    for (int k = 0; k < 4; ++k) {
+      static constexpr std::string_view names[4] = {"T1", "T2", "T3", "T4"};
+      if (s.t[k] < 0)
+        throw t.error(names[k], "shell thickness must not be negative, got " + t.text(names[k]));
+    }
+    s.nloc = t.integer("NLOC");
+    if (s.nloc != 0)
+      throw t.error("NLOC", "a reference surface off the mid-surface (NLOC " + t.text("NLOC") +
+                                ") is not supported");
+    t.require_zero("MAREA", "non-structural mass (MAREA)");
+    t.require_zero("EDGSET", "an edge node set (EDGSET)");
+    s.pos = c.pos();
+    if (ctx.model.sections.contains(s.id))
+      throw duplicate_error(c, "SECID", "section", s.id, ctx.model.sections.at(s.id).pos);
+    insert_unique(ctx.model.shell_sections, s.id, std::move(s), c, "SECID", "section");
+  }
+}
+
 /// Repeating pairs: a heading card (always present, may be blank) and the data card.
 void read_part(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef layout[] = {{"PID"},  {"SECID"}, {"MID"},    {"EOSID"},
@@ -130,6 +228,8 @@ void read_section_solid(ReadContext& ctx, const Block& block) {
                                 " is not supported (only ELFORM 1, constant-stress hexahedron)");
   s.pos = c.pos();
   cards.expect_end();
+  if (ctx.model.shell_sections.contains(s.id))
+    throw duplicate_error(c, "SECID", "section", s.id, ctx.model.shell_sections.at(s.id).pos);
   insert_unique(ctx.model.sections, s.id, std::move(s), c, "SECID", "section");
 }
 

@@ -37,6 +37,8 @@ constexpr KeywordEntry keyword_table[] = {
     {"*ELEMENT_SOLID", "", read_element_solid},
     {"*PART", "", read_part},
     {"*SECTION_SOLID", "TITLE", read_section_solid},
+    {"*ELEMENT_SHELL", "THICKNESS", read_element_shell},
+    {"*SECTION_SHELL", "TITLE", read_section_shell},
     {"*MAT_ELASTIC", "TITLE", read_mat_elastic},
     {"*MAT_001", "TITLE", read_mat_elastic},
     {"*MAT_PLASTIC_KINEMATIC", "TITLE", read_mat_plastic_kinematic},
@@ -76,6 +78,7 @@ constexpr KeywordEntry keyword_table[] = {
     {"*CONTROL_TERMINATION", "", read_control_termination},
     {"*CONTROL_TIMESTEP", "", read_control_timestep},
     {"*CONTROL_HOURGLASS", "", read_control_hourglass},
+    {"*CONTROL_SHELL", "", read_control_shell},
     {"*CONTROL_BULK_VISCOSITY", "", read_control_bulk_viscosity},
     {"*CONTROL_CONTACT", "", read_control_contact},
     {"*DATABASE_GLSTAT", "", read_database_ascii},
@@ -133,7 +136,7 @@ model::Model read_blocks(std::vector<Block> blocks, const std::string& deck_file
                          const ReadOptions& options) {
   model::Model m;
   m.deck_file = deck_file;
-  ReadContext ctx{m, options, {}, {}, 0, 0, {}, 0, {}};
+  ReadContext ctx{m, options, {}, {}, {}, 0, 0, {}, 0, {}};
   for (Block& block : blocks) {
     const KeywordEntry* entry = find_handler(block);
     if (!entry) {

@@ -47,8 +47,9 @@ public:
 private:
   void check_deck() const {
     if (m_.nodes.size() == 0) throw InputError(m_.deck_file + ": error: the deck has no *NODE");
-    if (m_.solids.size() == 0)
-      throw InputError(m_.deck_file + ": error: the deck has no elements (*ELEMENT_SOLID)");
+    if (m_.solids.size() == 0 && m_.shells.size() == 0)
+      throw InputError(m_.deck_file +
+                       ": error: the deck has no elements (*ELEMENT_SOLID, *ELEMENT_SHELL)");
     const model::Termination& t = m_.termination;
     if (!t.given)
       throw InputError(m_.deck_file +
@@ -84,15 +85,61 @@ private:
       for (int i = 0; i < 8; ++i)
         node_exists(s.nodes[e][i], s.pos[e], "N" + std::to_string(i + 1) + " of *ELEMENT_SOLID",
                     "element " + std::to_string(s.id[e]) + ": ");
+      const auto p = m_.parts.find(s.part[e]);
+      if (!m_.sections.contains(p->second.secid) && m_.shell_sections.contains(p->second.secid))
+        throw InputError(s.pos[e], "PID of *ELEMENT_SOLID",
+                         "solid element " + std::to_string(s.id[e]) + " is in part " +
+                             std::to_string(s.part[e]) + ", whose section " +
+                             std::to_string(p->second.secid) + " is a *SECTION_SHELL");
+    }
+    const model::ShellElements& sh = m_.shells;
+    for (std::size_t e = 0; e < sh.size(); ++e) {
+      const std::string eid = "shell element " + std::to_string(sh.id[e]);
+      const auto p = m_.parts.find(sh.part[e]);
+      if (p == m_.parts.end())
+        throw InputError(sh.pos[e], "PID of *ELEMENT_SHELL",
+                         eid + ": undefined part " + std::to_string(sh.part[e]));
+      for (int i = 0; i < 4; ++i)
+        node_exists(sh.nodes[e][i], sh.pos[e], "N" + std::to_string(i + 1) + " of *ELEMENT_SHELL",
+                    eid + ": ");
+      if (m_.sections.contains(p->second.secid))
+        throw InputError(sh.pos[e], "PID of *ELEMENT_SHELL",
+                         eid + " is in part " + std::to_string(sh.part[e]) + ", whose section " +
+                             std::to_string(p->second.secid) + " is a *SECTION_SOLID");
+      const auto& n = sh.nodes[e];
+      const bool triangle = n[2] == n[3];
+      if (triangle && m_.control_shell.esort != 0)
+        throw InputError(m_.control_shell.pos, "ESORT of *CONTROL_SHELL",
+                         "ESORT " + std::to_string(m_.control_shell.esort) +
+                             " turns triangles into another formulation, which is not "
+                             "supported; " +
+                             eid +
+                             " is a triangle (use ESORT 0: degenerate "
+                             "quadrilaterals)");
+      // Three or more coincident corners leave no area; N1 = N2 etc. (one pair, not N3 = N4) is
+      // a triangle written in another order.
+      int repeats = 0;
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) repeats += n[i] == n[j];
+      if (repeats > 1 || (repeats == 1 && !triangle))
+        throw InputError(sh.pos[e], "N1-N4 of *ELEMENT_SHELL",
+                         eid + " has coincident nodes: a quadrilateral needs 4 distinct nodes, a "
+                               "triangle 3 with N4 = N3");
+      if (!sh.thickness.empty() && e < sh.thickness.size())
+        for (int i = 0; i < 4; ++i)
+          if (sh.thickness[e][i] < 0)
+            throw InputError(
+                sh.pos[e], "THIC" + std::to_string(i + 1) + " of *ELEMENT_SHELL_THICKNESS",
+                eid + ": thickness must not be negative, got " + num(sh.thickness[e][i]));
     }
   }
 
   void check_parts() const {
     for (const auto& [id, p] : m_.parts) {
-      if (!m_.sections.contains(p.secid))
+      if (!m_.sections.contains(p.secid) && !m_.shell_sections.contains(p.secid))
         throw InputError(p.pos, "SECID of *PART",
                          "part " + std::to_string(id) + ": undefined section " +
-                             std::to_string(p.secid) + " (*SECTION_SOLID)");
+                             std::to_string(p.secid) + " (*SECTION_SOLID, *SECTION_SHELL)");
       if (!m_.materials.contains(p.mid))
         throw InputError(p.pos, "MID of *PART",
                          "part " + std::to_string(id) + ": undefined material " +
@@ -194,6 +241,10 @@ private:
     for (std::size_t e = 0; e < s.size(); ++e)
       if (is_rigid_part(s.part[e]))
         for (Id n : s.nodes[e]) rigid.emplace(n, s.part[e]);
+    const model::ShellElements& sh = m_.shells;
+    for (std::size_t e = 0; e < sh.size(); ++e)
+      if (is_rigid_part(sh.part[e]))
+        for (Id n : sh.nodes[e]) rigid.emplace(n, sh.part[e]);
     return rigid;
   }
 
@@ -327,8 +378,10 @@ private:
 
   /// Whether the part has at least one element.
   bool part_has_elements(Id part) const {
-    if (part_elements_.empty())
+    if (part_elements_.empty()) {
       for (Id p : m_.solids.part) ++part_elements_[p];
+      for (Id p : m_.shells.part) ++part_elements_[p];
+    }
     const auto it = part_elements_.find(part);
     return it != part_elements_.end() && it->second > 0;
   }

@@ -144,6 +144,7 @@ void ExodusWriter::write_mesh(const ExodusMesh& mesh) {
     block_names.push_back(b.name.empty() ? fmt::format("part_{}", b.id) : b.name);
     block_ids_.push_back(b.id);
     block_sizes_.push_back(b.element_ids.size());
+    block_vars_.push_back(b.variables);
   }
   if (!mesh.blocks.empty()) {
     check(ex_put_names(exoid_, EX_ELEM_BLOCK, c_names(block_names).data()), "write block names");
@@ -166,7 +167,8 @@ void ExodusWriter::write_variable_names() {
     // Every variable on every block, except blocks without elements, which hold no values.
     std::vector<int> table;
     for (std::size_t b = 0; b < block_ids_.size(); ++b)
-      table.insert(table.end(), element_vars_.size(), block_sizes_[b] > 0 ? 1 : 0);
+      for (std::size_t k = 0; k < element_vars_.size(); ++k)
+        table.push_back(block_sizes_[b] > 0 && has_var(b, k) ? 1 : 0);
     check(ex_put_truth_table(exoid_, EX_ELEM_BLOCK, static_cast<int>(block_ids_.size()),
                              static_cast<int>(element_vars_.size()), table.data()),
           "write the element variable truth table");
@@ -198,7 +200,7 @@ void ExodusWriter::write_step(double time, std::span<const double> global,
           fmt::format("Exodus file {}: block {} has {} element fields for {} variables", path_,
                       block_ids_[b], element[b].size(), element_vars_.size()));
     for (std::size_t k = 0; k < element[b].size(); ++k)
-      if (element[b][k].size() != block_sizes_[b])
+      if (has_var(b, k) && element[b][k].size() != block_sizes_[b])
         throw std::invalid_argument(fmt::format(
             "Exodus file {}: element variable {} has {} values for the {} elements "
             "of block {}",
@@ -218,9 +220,10 @@ void ExodusWriter::write_step(double time, std::span<const double> global,
   for (std::size_t b = 0; b < element.size(); ++b) {
     if (block_sizes_[b] == 0) continue;
     for (std::size_t k = 0; k < element[b].size(); ++k)
-      check(ex_put_var(exoid_, step, EX_ELEM_BLOCK, static_cast<int>(k + 1), block_ids_[b],
-                       static_cast<int64_t>(block_sizes_[b]), element[b][k].data()),
-            "write an element variable");
+      if (has_var(b, k))
+        check(ex_put_var(exoid_, step, EX_ELEM_BLOCK, static_cast<int>(k + 1), block_ids_[b],
+                         static_cast<int64_t>(block_sizes_[b]), element[b][k].data()),
+              "write an element variable");
   }
   check(ex_update(exoid_), "flush a time step");
   steps_ = step;

@@ -16,6 +16,9 @@ struct ExodusBlock {
   std::vector<int> connectivity;         ///< nodes_per_element per element, 0-based node indices
   std::string type = "HEX8";             ///< Exodus II element type
   int nodes_per_element = 8;
+  /// Which element variables the block has (one flag per variable; empty: all of them). A
+  /// block's values of a variable it does not have are not written (pass an empty span).
+  std::vector<char> variables;
 };
 
 /// The mesh written once at open. Node ids are the deck's ids; x, y, z one value per node.
@@ -63,6 +66,9 @@ private:
   void check(int status, const char* action) const;
   void write_mesh(const ExodusMesh& mesh);
   void write_variable_names();
+  bool has_var(std::size_t block, std::size_t var) const {
+    return block_vars_[block].empty() || block_vars_[block].at(var) != 0;
+  }
 
   std::string path_;
   int exoid_ = -1;
@@ -70,6 +76,7 @@ private:
   std::size_t num_nodes_ = 0;
   std::vector<std::int64_t> block_ids_;
   std::vector<std::size_t> block_sizes_;
+  std::vector<std::vector<char>> block_vars_; ///< ExodusBlock::variables of each block
   std::vector<std::string> global_vars_, nodal_vars_, element_vars_;
 };
 

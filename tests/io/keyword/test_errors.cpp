@@ -299,7 +299,7 @@ TEST(DeckErrors, UnsupportedFields) {
   const std::string dt2ms = "       0.0       0.9         0       0.0   -1.0e-6";
   expect_error(cube_deck("", "*CONTROL_TIMESTEP\n" + dt2ms + "\n"), dt2ms,
                "DT2MS of *CONTROL_TIMESTEP", {"unsupported"});
-  const std::string dof = "         1         5         0         1";
+  const std::string dof = "         1         4         0         1";
   expect_error(cube_deck("", "*BOUNDARY_PRESCRIBED_MOTION_NODE\n" + dof + "\n"), dof,
                "DOF of *BOUNDARY_PRESCRIBED_MOTION_NODE");
   const std::string vad = "         1         1         3         1";

@@ -155,8 +155,9 @@ TEST(PrescribedMotionRigidErrors, Fields) {
   expect_error(deck(kw + "\n" + vad + "\n"), vad, "VAD of " + kw);
   const std::string vid = "2,1,0,1,1.0,4";
   expect_error(deck(kw + "\n" + vid + "\n"), vid, "VID of " + kw, {"unsupported"});
-  // Rotations are for rigid bodies only.
-  const std::string node = "1,5,0,1";
+  // A motion along a vector (DOF 4) is not supported on nodes either; rotations (5-7) are read
+  // for nodes and refused by the solver on nodes without rotations (solver tests).
+  const std::string node = "1,4,0,1";
   expect_error(deck("*BOUNDARY_PRESCRIBED_MOTION_NODE\n" + node + "\n"), node,
                "DOF of *BOUNDARY_PRESCRIBED_MOTION_NODE");
 }

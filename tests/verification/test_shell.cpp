@@ -1,0 +1,240 @@
+// Shell verification (THEORY.md section 6): a cantilever strip in its first bending mode
+// against Euler-Bernoulli, an elastic-plastic strip bent to a plastic hinge against the fully
+// plastic moment sigma_y h^2 / 4, and the shell input errors of check and run. The decks are
+// written here: a flat strip of nx x ny Belytschko-Tsay shells in the x-y plane.
+#include "io/keyword/reader.hpp"
+#include "solver/explicit_solver.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <functional>
+#include <gtest/gtest.h>
+
+using namespace crumple;
+
+namespace {
+
+struct Strip {
+  double length = 0.2, width = 0.02, thickness = 0.002;
+  int nx = 20, ny = 2, nip = 3;
+  std::string material = "*MAT_ELASTIC\n1,7850,2.1e11,0.0\n";
+  double endtim = 0.05;
+  /// Extra cards (loads, controls).
+  std::string extra;
+  /// Initial z velocity of a node at x (empty: none).
+  std::function<double(double)> vz0;
+  int node(int i, int j) const { return 1 + i + (nx + 1) * j; }
+  /// Clamped at x = 0 (every translation and rotation).
+  std::string deck() const {
+    std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + fmt::format("{}\n", endtim);
+    d += "*PART\nstrip\n1,1,1\n*SECTION_SHELL\n" + fmt::format("1,2,1.0,{}\n", nip);
+    d += fmt::format("{0},{0},{0},{0}\n", thickness);
+    d += material + "*NODE\n";
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i)
+        d += fmt::format("{:8d}{:16.9e}{:16.9e}{:16.9e}{:8d}{:8d}\n", node(i, j), length * i / nx,
+                         width * j / ny, 0.0, i == 0 ? 7 : 0, i == 0 ? 7 : 0);
+    d += "*ELEMENT_SHELL\n";
+    int e = 1;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        d += fmt::format("{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}\n", e++, 1, node(i, j), node(i + 1, j),
+                         node(i + 1, j + 1), node(i, j + 1));
+    if (vz0) {
+      d += "*INITIAL_VELOCITY_NODE\n";
+      for (int j = 0; j <= ny; ++j)
+        for (int i = 0; i <= nx; ++i)
+          d += fmt::format("{},0,0,{:.12g}\n", node(i, j), vz0(length * i / nx));
+    }
+    return d + extra + "*END\n";
+  }
+};
+
+/// Tip node z of the strip's first row.
+double tip_z(const solver::Solver& s, const Strip& st) {
+  const auto i = s.setup().node_index.at(st.node(st.nx, 0));
+  return s.state().nodes.z[i];
+}
+
+} // namespace
+
+TEST(Shell, CantileverFirstBendingMode) {
+  // Free vibration in the first mode of a clamped strip (Euler-Bernoulli, nu = 0):
+  // omega_1 = (beta_1 L)^2 sqrt(E h^2 / (12 rho L^4)), beta_1 L = 1.87510; started from the
+  // mode shape's velocity, the period is measured between zero crossings of the tip.
+  Strip st;
+  const double bl = 1.8751040687, L = st.length;
+  const double sig = (std::cosh(bl) + std::cos(bl)) / (std::sinh(bl) + std::sin(bl));
+  auto phi = [&](double x) {
+    const double t = bl * x / L;
+    return std::cosh(t) - std::cos(t) - sig * (std::sinh(t) - std::sin(t));
+  };
+  st.vz0 = [&](double x) { return 0.01 * phi(x) / phi(L); };
+  const model::Model m = io::read_deck_string(st.deck(), "cantilever.k");
+  solver::Solver s(m, {});
+  const double E = 2.1e11, rho = 7850, h = st.thickness;
+  const double omega = bl * bl * std::sqrt(E * h * h / (12 * rho * std::pow(L, 4)));
+  std::vector<double> crossings;
+  double z_prev = 0.0, t_prev = 0.0, ratio_min = 1e9, ratio_max = -1e9;
+  const auto how = s.run([&](const solver::Solver& sv, bool) {
+    const double z = tip_z(sv, st), t = sv.state().time;
+    if (t > 0 && (z_prev < 0) != (z < 0) && z_prev != 0)
+      crossings.push_back(t_prev + (t - t_prev) * (-z_prev) / (z - z_prev));
+    z_prev = z;
+    t_prev = t;
+    ratio_min = std::min(ratio_min, sv.state().energy.ratio());
+    ratio_max = std::max(ratio_max, sv.state().energy.ratio());
+  });
+  ASSERT_EQ(how, solver::Termination::Normal) << s.error_message();
+  ASSERT_GE(crossings.size(), 4u);
+  const double period = 2.0 * (crossings[3] - crossings[1]) / 2.0;
+  const double f = 1.0 / period, f_ref = omega / (2 * std::acos(-1.0));
+  EXPECT_NEAR(f / f_ref, 1.0, 0.03);
+  EXPECT_GT(ratio_min, 0.99);
+  EXPECT_LT(ratio_max, 1.01);
+  std::printf("cantilever: f %.3f Hz, Euler-Bernoulli %.3f Hz (ratio %.4f); energy ratio "
+              "%.5f..%.5f\n",
+              f, f_ref, f / f_ref, ratio_min, ratio_max);
+}
+
+TEST(Shell, PlasticHingeMomentPlateau) {
+  // Pure bending of an elastic-perfectly plastic strip: the free end turns at a prescribed
+  // angular velocity (no transverse load, so the moment is uniform) to ten times the yield
+  // curvature; the moment per unit width approaches sigma_y h^2 / 4 (1 - (k_y/k)^2 / 3). With
+  // NIP 9 Gauss points the through-thickness sum of the fully plastic moment is 1.8 % short of
+  // the exact integral; the tolerance is 3 %.
+  Strip st;
+  st.length = 0.1;
+  st.nx = 10;
+  st.ny = 1;
+  st.nip = 9;
+  const double E = 2.1e11, sy = 2.5e8, h = st.thickness;
+  st.material = fmt::format("*MAT_PLASTIC_KINEMATIC\n1,7850,{},0.3,{},0,1\n", E, sy);
+  const double ky = 2 * sy / (E * h), k_end = 10 * ky;
+  const double ramp = 0.005, total = 0.04;
+  // Angular velocity about y: ramped over `ramp`, then constant, to the end rotation k L.
+  const double w0 = k_end * st.length / (total - 0.5 * ramp);
+  st.endtim = total;
+  st.extra = fmt::format("*DEFINE_CURVE\n1\n0,0\n{},{}\n{},{}\n", ramp, w0, 2 * total, w0);
+  st.extra += "*BOUNDARY_PRESCRIBED_MOTION_NODE\n";
+  for (int j = 0; j <= st.ny; ++j) st.extra += fmt::format("{},6,0,1,-1.0\n", st.node(st.nx, j));
+  const model::Model m = io::read_deck_string(st.deck(), "hinge.k");
+  solver::Solver s(m, {});
+  const auto& b = s.mesh().blocks.at(0);
+  const auto& sc = b.shell;
+  // M_xx per unit width of element e from its stress points: sum w_g (h/2) z_g sigma_xx.
+  auto moment = [&](const solver::Solver& sv, std::size_t e) {
+    const auto& bs = sv.state().blocks.at(0);
+    const double ht = bs.thickness.at(e, 0);
+    double mxx = 0.0;
+    for (int g = 0; g < sc.nip; ++g)
+      mxx += sc.weight[g] * 0.5 * ht * sc.zeta[g] * 0.5 * ht * bs.stress.at(e, 6 * g);
+    return mxx;
+  };
+  const double mp = sy * h * h / 4.0;
+  double m70 = 0, ratio_min = 1e9, ratio_max = -1e9;
+  const auto how = s.run([&](const solver::Solver& sv, bool) {
+    const double t = sv.state().time;
+    if (m70 == 0 && t >= 0.7 * total) m70 = std::abs(moment(sv, st.nx / 2));
+    if (t > ramp) {
+      ratio_min = std::min(ratio_min, sv.state().energy.ratio());
+      ratio_max = std::max(ratio_max, sv.state().energy.ratio());
+    }
+  });
+  ASSERT_EQ(how, solver::Termination::Normal) << s.error_message();
+  const double m_end = std::abs(moment(s, st.nx / 2));
+  const double ref = mp * (1.0 - 1.0 / (3.0 * 100.0));
+  EXPECT_NEAR(m_end / ref, 1.0, 0.03);
+  EXPECT_NEAR(m70 / ref, 1.0, 0.03);
+  // Every element carries the same moment (pure bending).
+  for (std::size_t e = 0; e < b.size(); ++e)
+    EXPECT_NEAR(std::abs(moment(s, e)) / m_end, 1.0, 0.03) << "element " << b.element_id[e];
+  EXPECT_GT(ratio_min, 0.99);
+  EXPECT_LT(ratio_max, 1.01);
+  std::printf("plastic hinge: M/(sigma_y h^2/4 (1 - 1/300)) %.4f at the end, %.4f at 70 %%; "
+              "energy ratio %.5f..%.5f\n",
+              m_end / ref, m70 / ref, ratio_min, ratio_max);
+}
+
+namespace {
+
+/// The message of the InputError that reading and setting up `deck` throws ("" if none).
+std::string setup_error(const std::string& deck) {
+  try {
+    const model::Model m = io::read_deck_string(deck, "bad.k");
+    solver::Solver s(m, {});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST(Shell, InputErrorsNameTheField) {
+  Strip st;
+  st.nx = 2;
+  st.ny = 1;
+  const std::string good = st.deck();
+  EXPECT_EQ(setup_error(good), "");
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string d = good;
+    const auto at = d.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return d.replace(at, from.size(), to);
+  };
+  // Zero thickness, NIP out of range, an unsupported formulation, coincident nodes.
+  EXPECT_NE(setup_error(with("0.002,0.002,0.002,0.002", "0,0,0,0")).find("T1 of *SECTION_SHELL"),
+            std::string::npos);
+  EXPECT_NE(setup_error(with("0.002,0.002,0.002,0.002", "-0.002,0,0,0"))
+                .find("T1 of *SECTION_SHELL: shell thickness must not be negative"),
+            std::string::npos);
+  EXPECT_NE(setup_error(with("1,2,1.0,3", "1,2,1.0,11")).find("NIP of *SECTION_SHELL"),
+            std::string::npos);
+  EXPECT_NE(setup_error(with("1,2,1.0,3", "1,16,1.0,3")).find("ELFORM of *SECTION_SHELL"),
+            std::string::npos);
+  const std::string quad = fmt::format("{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}\n", 1, 1, 1, 2, 5, 4);
+  const std::string three = fmt::format("{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}\n", 1, 1, 1, 1, 1, 4);
+  EXPECT_NE(setup_error(with(quad, three)).find("N1-N4 of *ELEMENT_SHELL"), std::string::npos);
+  // A rotation prescribed on a node without rotational dofs is refused by the solver setup.
+  const std::string solid_deck =
+      "*KEYWORD\n*CONTROL_TERMINATION\n1e-3\n*PART\nb\n1,1,1\n*SECTION_SOLID\n1,1\n"
+      "*MAT_ELASTIC\n1,7850,2.1e11,0.3\n*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n5,0,0,1\n"
+      "6,1,0,1\n7,1,1,1\n8,0,1,1\n*ELEMENT_SOLID\n1,1,1,2,3,4,5,6,7,8\n*DEFINE_CURVE\n1\n0,1\n1,1\n"
+      "*BOUNDARY_PRESCRIBED_MOTION_NODE\n1,5,0,1\n*END\n";
+  EXPECT_NE(setup_error(solid_deck).find("no rotational degrees of freedom"), std::string::npos);
+}
+
+TEST(Shell, ThreadsAndRestartAreBitIdentical) {
+  // The elastic-plastic hinge strip (forces and moments assembled per node in the canonical
+  // order): 1 and 2 threads give the same state bit for bit, and so does a run restarted from
+  // a serialized state halfway.
+  Strip st;
+  st.length = 0.1;
+  st.nx = 12;
+  st.ny = 3;
+  st.nip = 5;
+  st.material = "*MAT_PLASTIC_KINEMATIC\n1,7850,2.1e11,0.3,2.5e8,1e9,1\n";
+  st.endtim = 0.004;
+  st.extra = "*DEFINE_CURVE\n1\n0,0\n0.001,30\n1,30\n*BOUNDARY_PRESCRIBED_MOTION_NODE\n";
+  for (int j = 0; j <= st.ny; ++j) st.extra += fmt::format("{},6,0,1,-1.0\n", st.node(st.nx, j));
+  st.extra += fmt::format("{},3,0,1,0.01\n", st.node(st.nx, 1));
+  const model::Model m = io::read_deck_string(st.deck(), "hinge.k");
+  solver::RunOptions one, two;
+  two.threads = 2;
+  solver::Solver a(m, one), b(m, two);
+  for (int k = 0; k < 600; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_TRUE(a.state() == b.state());
+  const auto bytes = solver::serialize(a.state(), a.state_ids());
+  solver::Solver c(m, one);
+  c.restore(solver::deserialize(bytes, c.state_ids()));
+  for (int k = 0; k < 600; ++k) {
+    a.step();
+    c.step();
+  }
+  EXPECT_TRUE(a.state() == c.state());
+  EXPECT_GT(a.state().energy.internal, 0.0);
+}
