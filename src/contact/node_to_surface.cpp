@@ -158,7 +158,10 @@ std::int32_t NodeToSurface::initial_penetration(const NodalPositions& pos, std::
     segment_normal(p, &area);
     // Behind the segment, on it, and by less than half its size (farther is the other side of
     // the body, not a penetration); the shallowest such segment.
-    if (pr.inside() && pr.gap < -1e-9 * std::sqrt(area) && -pr.gap < 0.5 * std::sqrt(area) &&
+    // Behind a shell's face: only within the shell's contact thickness (beyond it the node is
+    // in front of the other face).
+    const double max_depth = two_sided(s) ? 2.0 * offset(k, s) : 0.5 * std::sqrt(area);
+    if (pr.inside() && pr.gap < -1e-9 * std::sqrt(area) && -pr.gap < max_depth &&
         (found < 0 || pr.gap > best.gap)) {
       found = s;
       best = pr;
@@ -255,6 +258,7 @@ Vec3 NodeToSurface::pair_force(const NodalView& view, std::size_t k, double dt, 
       // As LS-DYNA's automatic contacts do (PENMAX), a node deeper behind a segment than a
       // fraction of its size is not in contact with it: it is the other side of the body.
       if (-q.gap > kMaxDepth * planes_[s].size) continue;
+      if (two_sided(s) && -q.gap > 2.0 * offset(k, s)) continue; // in front of the other face
       best_abs = std::abs(q.gap);
       best = s;
       proj = q;

@@ -112,6 +112,11 @@ public:
   /// to that offset surface.
   void set_thickness(std::vector<double> slave_half, std::vector<double> segment_half);
 
+  /// Marks the segments that are one face of a shell, whose other face is another segment
+  /// (the same nodes, reversed): a node is behind such a segment only within the shell's contact
+  /// thickness (twice the offset), not anywhere on the far side. Empty (the default): none.
+  void set_two_sided(std::vector<char> two_sided) { two_sided_ = std::move(two_sided); }
+
   /// Normal viscous damping, the fraction of critical (VDC / 100); 0 (the default) for none.
   void set_normal_damping(double fraction) { damping_ = fraction; }
 
@@ -185,7 +190,9 @@ private:
   std::vector<std::int64_t> owner_, own_elements_;
   std::vector<std::int32_t> own_offset_;
   bool own_element(std::size_t k, std::int32_t s) const;
-  double damping_ = 0.0; ///< VDC / 100
+  double damping_ = 0.0;        ///< VDC / 100
+  std::vector<char> two_sided_; ///< per segment: a shell's face (empty: none)
+  bool two_sided(std::int32_t s) const { return !two_sided_.empty() && two_sided_[s] != 0; }
 };
 
 template <class Movable>

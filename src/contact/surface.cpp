@@ -92,9 +92,20 @@ std::vector<std::int32_t> surface_nodes(std::span<const Segment> segs) {
   return nodes;
 }
 
+namespace {
+/// Whether two segments have the same nodes (a shell's face and its reverse).
+bool same_nodes(const Segment& a, const Segment& b) {
+  auto na = a.n, nb = b.n;
+  std::sort(na.begin(), na.end());
+  std::sort(nb.begin(), nb.end());
+  return na == nb;
+}
+} // namespace
+
 SegmentNeighbours segment_neighbours(std::span<const Segment> segs) {
   struct Edge {
     std::int32_t a, b, seg; ///< a < b
+    bool forward;           ///< the segment runs a -> b
   };
   std::vector<Edge> edges;
   edges.reserve(4 * segs.size());
@@ -103,21 +114,24 @@ SegmentNeighbours segment_neighbours(std::span<const Segment> segs) {
     for (int i = 0; i < m; ++i) {
       const std::int32_t u = segs[s].n[i], v = segs[s].n[(i + 1) % m];
       if (u == v) continue;
-      edges.push_back({std::min(u, v), std::max(u, v), static_cast<std::int32_t>(s)});
+      edges.push_back({std::min(u, v), std::max(u, v), static_cast<std::int32_t>(s), u < v});
     }
   }
   std::sort(edges.begin(), edges.end(), [](const Edge& p, const Edge& q) {
     return std::tie(p.a, p.b, p.seg) < std::tie(q.a, q.b, q.seg);
   });
-  // All segments around one edge are neighbours of each other (more than two on a
-  // non-manifold edge, e.g. where parts meet).
+  // All segments around one edge that run along it in opposite directions (consistently
+  // oriented) are neighbours of each other: more than two on a non-manifold edge, e.g. where
+  // parts meet; never a shell face and its own reverse, nor a neighbour's face whose normal
+  // points the other way.
   std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i + 1;
     while (j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) ++j;
     for (std::size_t p = i; p < j; ++p)
       for (std::size_t q = p + 1; q < j; ++q)
-        if (edges[p].seg != edges[q].seg) {
+        if (edges[p].seg != edges[q].seg && edges[p].forward != edges[q].forward &&
+            !same_nodes(segs[edges[p].seg], segs[edges[q].seg])) {
           pairs.emplace_back(edges[p].seg, edges[q].seg);
           pairs.emplace_back(edges[q].seg, edges[p].seg);
         }

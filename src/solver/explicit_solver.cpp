@@ -99,6 +99,12 @@ Solver::Solver(const model::Model& model, RunOptions options)
                            cs.friction, cs.birth, cs.death, cs.search_margin,
                            cs.sides.size() == 2 ? 0.5 : 1.0);
       c.sides.back().set_normal_damping(cs.normal_damping);
+      if (std::any_of(side.two_sided.begin(), side.two_sided.end(), [](char t) { return t; }) ||
+          std::any_of(side.slave_half.begin(), side.slave_half.end(),
+                      [](double h) { return h > 0.0; })) {
+        c.sides.back().set_thickness(side.slave_half, side.segment_half);
+        c.sides.back().set_two_sided(side.two_sided);
+      }
       if (cs.kind == model::ContactInterface::Kind::SingleSurface)
         exclude_own_elements(c.sides.back(), side);
       sides.push_back(c.sides.back().initial_state());

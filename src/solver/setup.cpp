@@ -129,9 +129,11 @@ struct FaceKeyHash {
   }
 };
 
-/// Exterior faces of the given blocks, as their element types supply them, with for each the
-/// stable face id, the owning element and the penalty stiffness SLSFAC SFM K A^2 / V of that
-/// element (THEORY.md section 5, LS-DYNA SOFT 0).
+/// The contact surface of the given blocks: the exterior faces of their solids, and both faces
+/// of every shell (its mid-surface N1-N2-N3-N4 and the reverse), each with its stable face id,
+/// its element and its penalty stiffness: SLSFAC SFM K A^2 / V for a solid's face, SLSFAC SFM
+/// K A / (longest diagonal) for a shell's (THEORY.md section 5, LS-DYNA SOFT 0). Shell faces and
+/// nodes carry half the shell's thickness.
 ContactSide surface_of_blocks(const Mesh& mesh, const std::vector<std::size_t>& blocks,
                               double scale) {
   struct FaceOf {
@@ -142,6 +144,7 @@ ContactSide surface_of_blocks(const Mesh& mesh, const std::vector<std::size_t>& 
   std::vector<FaceOf> of;
   for (std::size_t b : blocks) {
     const ElementBlock& blk = mesh.blocks[b];
+    if (blk.type == element::ElementType::Shell4) continue;
     const auto local = element::contact_faces(blk.type);
     for (std::size_t e = 0; e < blk.size(); ++e) {
       const auto nodes = blk.nodes(e);
@@ -172,8 +175,60 @@ ContactSide surface_of_blocks(const Mesh& mesh, const std::vector<std::size_t>& 
         (static_cast<std::int64_t>(o.block) << 32) | static_cast<std::int64_t>(o.element);
     side.segment_id[k] = element::face_id(blk.type, blk.element_id[o.element], o.face);
   }
+  side.segment_half.assign(side.segments.size(), 0.0);
+  side.two_sided.assign(side.segments.size(), 0);
+  std::vector<double> node_half(mesh.num_nodes(), 0.0);
+  for (std::size_t b : blocks) {
+    const ElementBlock& blk = mesh.blocks[b];
+    if (blk.type != element::ElementType::Shell4) continue;
+    const double bulk = material::elastic_constants(blk.law).bulk;
+    for (std::size_t e = 0; e < blk.size(); ++e) {
+      const auto n = blk.nodes(e);
+      const bool tri = n[2] == n[3];
+      const contact::Segment top{{n[0], n[1], n[2], n[3]}};
+      const contact::Segment bottom = tri ? contact::Segment{{n[0], n[2], n[1], n[1]}}
+                                          : contact::Segment{{n[0], n[3], n[2], n[1]}};
+      double x[4][3];
+      reference_coordinates(mesh, blk, e, x);
+      const double area = element::shell_geometry(x, tri).area;
+      auto dist = [&](int a, int c) {
+        return std::sqrt((x[a][0] - x[c][0]) * (x[a][0] - x[c][0]) +
+                         (x[a][1] - x[c][1]) * (x[a][1] - x[c][1]) +
+                         (x[a][2] - x[c][2]) * (x[a][2] - x[c][2]));
+      };
+      const double diagonal =
+          tri ? std::max({dist(0, 1), dist(1, 2), dist(2, 0)}) : std::max(dist(0, 2), dist(1, 3));
+      const double k = scale * bulk * area / diagonal;
+      const double half = 0.5 * blk.thickness[e];
+      const std::int64_t owner =
+          (static_cast<std::int64_t>(b) << 32) | static_cast<std::int64_t>(e);
+      int face = 0;
+      for (const auto& seg : {top, bottom}) {
+        side.segments.push_back(seg);
+        side.segment_stiffness.push_back(k);
+        side.segment_owner.push_back(owner);
+        side.segment_id.push_back(element::face_id(blk.type, blk.element_id[e], face++));
+        side.segment_half.push_back(half);
+        side.two_sided.push_back(1);
+      }
+      for (int a = 0; a < 4; ++a) node_half[n[a]] = std::max(node_half[n[a]], half);
+    }
+  }
   side.slaves = contact::surface_nodes(side.segments);
+  side.slave_half.resize(side.slaves.size());
+  for (std::size_t k = 0; k < side.slaves.size(); ++k)
+    side.slave_half[k] = node_half[side.slaves[k]];
   return side;
+}
+
+/// SST/MST (> 0: the thickness instead of the shell's) and SFST/SFMT (scale of the shell's) on
+/// the half thicknesses of a surface's shell nodes and faces; solids keep none.
+void scale_thickness(ContactSide& side, double given, double factor) {
+  auto apply = [&](double& h) {
+    if (h > 0.0) h = given > 0.0 ? 0.5 * given : factor * h;
+  };
+  for (double& h : side.slave_half) apply(h);
+  for (double& h : side.segment_half) apply(h);
 }
 
 /// LS-DYNA's ISYM 1: leaves out the faces that lie on a symmetry plane, normal to a global
@@ -197,8 +252,14 @@ void drop_symmetry_faces(ContactSide& side, const Mesh& mesh,
     kept.segment_stiffness.push_back(side.segment_stiffness[k]);
     kept.segment_owner.push_back(side.segment_owner[k]);
     kept.segment_id.push_back(side.segment_id[k]);
+    kept.segment_half.push_back(side.segment_half[k]);
+    kept.two_sided.push_back(side.two_sided[k]);
   }
   kept.slaves = contact::surface_nodes(kept.segments);
+  for (const auto n : kept.slaves) {
+    const auto it = std::lower_bound(side.slaves.begin(), side.slaves.end(), n);
+    kept.slave_half.push_back(side.slave_half[it - side.slaves.begin()]);
+  }
   side = std::move(kept);
 }
 
@@ -578,6 +639,14 @@ Setup build_setup(const model::Model& model) {
   for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi)
     block_of_part[mesh.blocks[bi].part_id] = bi;
   const double slsfac = model.control_contact.slsfac > 0.0 ? model.control_contact.slsfac : 0.1;
+  // Half the thickness of each node's thickest shell (0 off shells): a slave node's own share of
+  // the contact thickness when the slaves are a node set or a segment set.
+  std::vector<double> shell_half(mesh.num_nodes(), 0.0);
+  for (const auto& b : mesh.blocks)
+    if (b.type == element::ElementType::Shell4)
+      for (std::size_t e = 0; e < b.size(); ++e)
+        for (const Index nd : b.nodes(e))
+          shell_half[nd] = std::max(shell_half[nd], 0.5 * b.thickness[e]);
   for (const auto& ci : model.contacts) {
     using Kind = model::ContactInterface::Kind;
     auto blocks_of = [&](model::Id id, int type, const char* field) {
@@ -598,13 +667,6 @@ Setup build_setup(const model::Model& model) {
           if (b != block_of_part.end()) out.push_back(b->second);
         }
       }
-      for (std::size_t bi : out)
-        if (mesh.blocks[bi].type == element::ElementType::Shell4)
-          throw InputError(ci.pos, field,
-                           "contact " + std::to_string(ci.id) + ": part " +
-                               std::to_string(mesh.blocks[bi].part_id) +
-                               " is made of shells, and contact with shell surfaces is not "
-                               "supported yet (solids and rigid walls are)");
       return out;
     };
     auto surface = [&](model::Id id, int type, double sf, const char* field) {
@@ -612,14 +674,14 @@ Setup build_setup(const model::Model& model) {
         const auto it = model.segment_sets.find(id);
         if (it == model.segment_sets.end())
           throw InputError(ci.pos, field, "segment set " + std::to_string(id) + " is not defined");
-        // Segments of a set take the stiffness and orientation of the exterior face they are.
+        // Segments of a set take the stiffness and orientation of the exterior face they are;
+        // a shell's, both of its faces.
         std::vector<std::size_t> all;
-        for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi)
-          if (mesh.blocks[bi].type == element::ElementType::Hex8) all.push_back(bi);
+        for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) all.push_back(bi);
         const ContactSide ext = surface_of_blocks(mesh, all, slsfac * sf);
-        std::unordered_map<FaceKey, std::size_t, FaceKeyHash> index;
+        std::unordered_map<FaceKey, std::vector<std::size_t>, FaceKeyHash> index;
         for (std::size_t k = 0; k < ext.segments.size(); ++k)
-          index.emplace(FaceKey(ext.segments[k].n), k);
+          index[FaceKey(ext.segments[k].n)].push_back(k);
         ContactSide side;
         for (const auto& seg : it->second.segments) {
           std::array<std::int32_t, 4> n;
@@ -628,13 +690,18 @@ Setup build_setup(const model::Model& model) {
           if (f == index.end())
             throw InputError(it->second.pos, "N1",
                              "a segment of set " + std::to_string(id) +
-                                 " is not an exterior face of a solid element");
-          side.segments.push_back(ext.segments[f->second]);
-          side.segment_stiffness.push_back(ext.segment_stiffness[f->second]);
-          side.segment_owner.push_back(ext.segment_owner[f->second]);
-          side.segment_id.push_back(ext.segment_id[f->second]);
+                                 " is neither an exterior face of a solid nor a shell");
+          for (const std::size_t k : f->second) {
+            side.segments.push_back(ext.segments[k]);
+            side.segment_stiffness.push_back(ext.segment_stiffness[k]);
+            side.segment_owner.push_back(ext.segment_owner[k]);
+            side.segment_id.push_back(ext.segment_id[k]);
+            side.segment_half.push_back(ext.segment_half[k]);
+            side.two_sided.push_back(ext.two_sided[k]);
+          }
         }
         side.slaves = contact::surface_nodes(side.segments);
+        for (const auto nd : side.slaves) side.slave_half.push_back(shell_half[nd]);
         return side;
       }
       ContactSide side = surface_of_blocks(mesh, blocks_of(id, type, field), slsfac * sf);
@@ -652,23 +719,27 @@ Setup build_setup(const model::Model& model) {
     cs.normal_damping = ci.vdc / 100.0;
     cs.keep_initial = (ci.ignore != 0 ? ci.ignore : model.control_contact.ignore) != 0;
     ContactSide a;
-    if (ci.kind == Kind::NodesToSurface && ci.sstyp == 4)
+    if (ci.kind == Kind::NodesToSurface && ci.sstyp == 4) {
       a.slaves = node_set(model, s, ci.ssid, ci.pos, "SSID"); // slave nodes only
-    else
+      for (const auto nd : a.slaves) a.slave_half.push_back(shell_half[nd]);
+    } else {
       a = surface(ci.ssid, ci.sstyp, ci.sfs, "SSID");
+    }
+    // The SURFA side's shells take SST/SFST, the SURFB side's MST/SFMT.
+    scale_thickness(a, ci.sst, ci.sfst);
+    // Slaves of one surface against the segments of another.
+    auto facing = [](const ContactSide& slaves, const ContactSide& master) {
+      return ContactSide{slaves.slaves,        master.segments,   master.segment_stiffness,
+                         master.segment_owner, master.segment_id, slaves.slave_half,
+                         master.segment_half,  master.two_sided};
+    };
     if (ci.kind == Kind::SingleSurface) {
       cs.sides.push_back(std::move(a));
     } else {
       ContactSide b = surface(ci.msid, ci.mstyp, ci.sfm, "MSID");
-      if (ci.kind == Kind::SurfaceToSurface) {
-        ContactSide ba{b.slaves, a.segments, a.segment_stiffness, a.segment_owner, a.segment_id};
-        cs.sides.push_back(
-            {a.slaves, b.segments, b.segment_stiffness, b.segment_owner, b.segment_id});
-        cs.sides.push_back(std::move(ba));
-      } else {
-        cs.sides.push_back(
-            {a.slaves, b.segments, b.segment_stiffness, b.segment_owner, b.segment_id});
-      }
+      scale_thickness(b, ci.mst, ci.sfmt);
+      cs.sides.push_back(facing(a, b));
+      if (ci.kind == Kind::SurfaceToSurface) cs.sides.push_back(facing(b, a));
     }
     // Search margin: half the mean master segment size.
     double size = 0.0;

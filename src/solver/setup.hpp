@@ -54,6 +54,10 @@ struct ContactSide {
   std::vector<double> segment_stiffness;   ///< SLSFAC SFM K A^2 / V of each master segment
   std::vector<std::int64_t> segment_owner; ///< element of each segment: (block << 32) | element
   std::vector<std::int64_t> segment_id;    ///< stable id of each segment (element::face_id)
+  /// Half contact thicknesses of each slave node and each segment (shells; zero for solids),
+  /// and which segments are one face of a shell (the other is also in the list, reversed).
+  std::vector<double> slave_half, segment_half;
+  std::vector<char> two_sided;
 };
 
 /// A contact interface: one side (nodes to surface, single surface) or two (surface to

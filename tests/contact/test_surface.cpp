@@ -155,7 +155,9 @@ TEST(SegmentNeighbours, ClosedBoxSurface) {
 }
 
 TEST(SegmentNeighbours, TrianglesAndNonManifoldEdge) {
-  // Three triangles around the edge 0-1 and one quad sharing edge 1-2 of the first.
+  // Three triangles around the edge 0-1 and one quad sharing edge 1-2 of the first. Only
+  // segments that run along the shared edge in opposite directions (consistently oriented) are
+  // neighbours: 0 and 2 both run 0 -> 1.
   const std::vector<Segment> segs = {
       {{0, 1, 2, 2}}, {{1, 0, 3, 3}}, {{0, 1, 4, 4}}, {{2, 1, 5, 6}}, {{7, 8, 9, 9}}};
   const SegmentNeighbours nb = segment_neighbours(segs);
@@ -163,11 +165,27 @@ TEST(SegmentNeighbours, TrianglesAndNonManifoldEdge) {
     const auto l = nb.of(s);
     return std::vector<std::int32_t>(l.begin(), l.end());
   };
-  EXPECT_EQ(as_vec(0), (std::vector<std::int32_t>{1, 2, 3}));
+  EXPECT_EQ(as_vec(0), (std::vector<std::int32_t>{1, 3}));
   EXPECT_EQ(as_vec(1), (std::vector<std::int32_t>{0, 2}));
-  EXPECT_EQ(as_vec(2), (std::vector<std::int32_t>{0, 1}));
+  EXPECT_EQ(as_vec(2), (std::vector<std::int32_t>{1}));
   EXPECT_EQ(as_vec(3), (std::vector<std::int32_t>{0}));
   EXPECT_TRUE(as_vec(4).empty());
+}
+
+TEST(SegmentNeighbours, ShellFacesAndTheirReverses) {
+  // Two shells sharing the edge 1-4, each as its face and the reversed face: a face neighbours
+  // the consistently oriented face of the other shell, never its own reverse.
+  const std::vector<Segment> segs = {
+      {{0, 1, 4, 3}}, {{0, 3, 4, 1}}, {{1, 2, 5, 4}}, {{1, 4, 5, 2}}};
+  const SegmentNeighbours nb = segment_neighbours(segs);
+  const auto as_vec = [&](std::size_t s) {
+    const auto l = nb.of(s);
+    return std::vector<std::int32_t>(l.begin(), l.end());
+  };
+  EXPECT_EQ(as_vec(0), (std::vector<std::int32_t>{2}));
+  EXPECT_EQ(as_vec(1), (std::vector<std::int32_t>{3}));
+  EXPECT_EQ(as_vec(2), (std::vector<std::int32_t>{0}));
+  EXPECT_EQ(as_vec(3), (std::vector<std::int32_t>{1}));
 }
 
 } // namespace

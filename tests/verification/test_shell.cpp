@@ -26,7 +26,7 @@ struct Strip {
   int node(int i, int j) const { return 1 + i + (nx + 1) * j; }
   /// Clamped at x = 0 (every translation and rotation).
   std::string deck() const {
-    std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + fmt::format("{}\n", endtim);
+    std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + fmt::format("{:.10g},0\n", endtim);
     d += "*PART\nstrip\n1,1,1\n*SECTION_SHELL\n" + fmt::format("1,2,1.0,{}\n", nip);
     d += fmt::format("{0},{0},{0},{0}\n", thickness);
     d += material + "*NODE\n";
@@ -237,4 +237,107 @@ TEST(Shell, ThreadsAndRestartAreBitIdentical) {
   }
   EXPECT_TRUE(a.state() == c.state());
   EXPECT_GT(a.state().energy.internal, 0.0);
+}
+
+namespace {
+
+/// A 100 x 100 mm steel plate of 10 x 10 shells (thickness h, clamped edges, mm-t-s units) and
+/// a rigid block of 4 x 4 x 1 hexahedra of 10 mm above it, off the plate's nodes by 5 mm, driven
+/// down at `speed`; surface-to-surface contact between them.
+std::string punch_deck(double h, double speed, double endtim) {
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + fmt::format("{:.10g},0\n", endtim);
+  d += "*PART\nplate\n1,1,1\n*SECTION_SHELL\n1,2,0.833,5\n";
+  d += fmt::format("{0},{0},{0},{0}\n", h);
+  d += "*MAT_PLASTIC_KINEMATIC\n1,7.85e-9,2.1e5,0.3,250.0,1000.0,1.0\n";
+  d += "*PART\npunch\n2,2,2\n*SECTION_SOLID\n2,1\n*MAT_RIGID\n2,7.85e-9,2.1e5,0.3\n*NODE\n";
+  auto pid = [](int i, int j) { return 1 + i + 11 * j; };
+  for (int j = 0; j <= 10; ++j)
+    for (int i = 0; i <= 10; ++i) {
+      const bool edge = i == 0 || j == 0 || i == 10 || j == 10;
+      d += fmt::format("{},{},{},0,{},{}\n", pid(i, j), -50.0 + 10.0 * i, -50.0 + 10.0 * j,
+                       edge ? 7 : 0, edge ? 7 : 0);
+    }
+  auto bid = [](int i, int j, int k) { return 1001 + i + 5 * (j + 5 * k); };
+  for (int k = 0; k <= 1; ++k)
+    for (int j = 0; j <= 4; ++j)
+      for (int i = 0; i <= 4; ++i)
+        d += fmt::format("{},{},{},{}\n", bid(i, j, k), -15.0 + 10.0 * i, -15.0 + 10.0 * j,
+                         2.0 + 10.0 * k);
+  d += "*ELEMENT_SHELL\n";
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 10; ++i)
+      d += fmt::format("{},1,{},{},{},{}\n", 1 + i + 10 * j, pid(i, j), pid(i + 1, j),
+                       pid(i + 1, j + 1), pid(i, j + 1));
+  d += "*ELEMENT_SOLID\n";
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i)
+      d += fmt::format("{},2,{},{},{},{},{},{},{},{}\n", 1001 + i + 4 * j, bid(i, j, 0),
+                       bid(i + 1, j, 0), bid(i + 1, j + 1, 0), bid(i, j + 1, 0), bid(i, j, 1),
+                       bid(i + 1, j, 1), bid(i + 1, j + 1, 1), bid(i, j + 1, 1));
+  d += "*DEFINE_CURVE\n1\n0,1\n1,1\n";
+  d += fmt::format("*BOUNDARY_PRESCRIBED_MOTION_RIGID\n2,3,0,1,{}\n", -speed);
+  d += "*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE\n2,1,3,3\n0,0\n";
+  return d + "*END\n";
+}
+
+/// Height of the punch's bottom nodes above the plate's mid-surface under them, in units of h
+/// (the plate's z interpolated bilinearly in the element under the node's x, y; the punch moves
+/// along z only): the smallest over the run and the smallest at the end.
+struct Clearance {
+  double worst = 1e9, end = 1e9;
+};
+Clearance punch_clearance(const model::Model& m, contact::ContactForm form, double h) {
+  solver::RunOptions o;
+  o.contact_form = form;
+  solver::Solver s(m, o);
+  const auto& idx = s.setup().node_index;
+  Clearance c;
+  const auto how = s.run([&](const solver::Solver& sv, bool last) {
+    const auto& n = sv.state().nodes;
+    for (int j = 0; j <= 4; ++j)
+      for (int i = 0; i <= 4; ++i) {
+        const auto b = idx.at(1001 + i + 5 * j);
+        const double x = -15.0 + 10.0 * i, y = -15.0 + 10.0 * j;
+        const int ei = static_cast<int>(std::floor((x + 50.0) / 10.0));
+        const int ej = static_cast<int>(std::floor((y + 50.0) / 10.0));
+        const double u = (x + 50.0) / 10.0 - ei, w = (y + 50.0) / 10.0 - ej;
+        auto z = [&](int a, int c) { return n.z[idx.at(1 + (ei + a) + 11 * (ej + c))]; };
+        const double zp = (1 - u) * (1 - w) * z(0, 0) + u * (1 - w) * z(1, 0) + u * w * z(1, 1) +
+                          (1 - u) * w * z(0, 1);
+        c.worst = std::min(c.worst, (n.z[b] - zp) / h);
+        if (last) c.end = std::min(c.end, (n.z[b] - zp) / h);
+      }
+  });
+  EXPECT_EQ(how, solver::Termination::Normal) << s.error_message();
+  return c;
+}
+
+} // namespace
+
+TEST(Shell, FastPunchDoesNotPassThroughAThinPlate) {
+  // A rigid punch moving half the plate's thickness per cycle (343 m/s): with the velocity form
+  // the plate stays in front of the punch: its contact pairs keep their side even in the first
+  // cycles of the impact, when the punch's nodes sink past the plate's mid-surface (the penalty
+  // is soft against this speed), and the plate ends ahead of the punch; the geometric
+  // form, which takes the nearest face each cycle, lets the punch through. Both are reported.
+  const double h = 1.0;
+  const double dt = [&] {
+    const model::Model m = io::read_deck_string(punch_deck(h, 1.0, 1e-3), "punch.k");
+    solver::Solver s(m, {});
+    s.initialize();
+    return s.initial_dt();
+  }();
+  const double speed = 0.5 * h / dt;
+  const double endtim = 12.0 / speed; // the punch travels 12 mm, 10 mm beyond first touch
+  const model::Model m = io::read_deck_string(punch_deck(h, speed, endtim), "punch.k");
+  const Clearance velocity = punch_clearance(m, contact::ContactForm::Velocity, h);
+  const Clearance geometric = punch_clearance(m, contact::ContactForm::Geometric, h);
+  // In front of the punch by at least the plate's half thickness (its contact offset).
+  EXPECT_GT(velocity.end, 0.5);
+  EXPECT_LT(geometric.end, 0.0); // the comparison this test documents
+  std::printf("fast punch (%.0f m/s, %.2f h per cycle): clearance above the plate's mid-surface "
+              "at the end %.3f h (smallest %.3f h) with the velocity form, %.3f h (smallest "
+              "%.3f h) with the geometric form\n",
+              speed * 1e-3, speed * dt / h, velocity.end, velocity.worst, geometric.end,
+              geometric.worst);
 }
