@@ -35,7 +35,7 @@ namespace {
 
 const std::vector<std::string> kGlobalVars = {
     "kinetic_energy", "internal_energy", "hourglass_energy", "contact_energy", "rigidwall_energy",
-    "external_work",  "total_energy",    "energy_ratio",     "time_step"};
+    "external_work",  "total_energy",    "energy_ratio",     "time_step",      "damping_energy"};
 const std::vector<std::string> kNodalVars = {
     "displacement_x", "displacement_y",  "displacement_z",  "velocity_x",
     "velocity_y",     "velocity_z",      "acceleration_x",  "acceleration_y",
@@ -137,8 +137,8 @@ Recorder::Recorder(const model::Model& m, solver::Solver& s, const std::filesyst
       files_.partial("glstat.csv").string(),
       std::vector<std::string>{"time", "cycle", "dt", "kinetic", "internal", "hourglass", "contact",
                                "rigidwall", "external_work", "total", "energy_ratio",
-                               "contact_stored", "friction", "damping", "released",
-                               "contact_work"});
+                               "contact_stored", "friction", "damping", "released", "contact_work",
+                               "system_damping"});
   if (!s.setup().history_nodes.empty())
     nodout_ = std::make_unique<io::CsvWriter>(
         files_.partial("nodout.csv").string(),
@@ -228,7 +228,8 @@ void Recorder::write_glstat(const solver::Solver& s) {
                         e.external_work, e.total(),
                         e.ratio(),       stored,
                         friction,        damping,
-                        released,        e.contact_work};
+                        released,        e.contact_work,
+                        e.damping};
   glstat_->write_row(row);
 }
 
@@ -329,7 +330,7 @@ void Recorder::write_frame(const solver::Solver& s) {
   }
   const auto& e = st.energy;
   const double global[] = {e.kinetic,       e.internal, e.hourglass, e.contact, e.rigidwall,
-                           e.external_work, e.total(),  e.ratio(),   st.dt};
+                           e.external_work, e.total(),  e.ratio(),   st.dt,     e.damping};
   exodus_->write_step(st.time, global, nodal, element);
 }
 

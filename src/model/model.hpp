@@ -281,6 +281,17 @@ struct BulkViscosity {
   int type = 1;
 };
 
+/// *DAMPING_GLOBAL: mass-proportional damping of every deformable node and rigid body,
+/// f = -D m v with D = VALDMP or the curve LCID of time; the scale factors of the six
+/// components (all zero: 1 each).
+struct DampingGlobal {
+  Id lcid = 0;
+  double valdmp = 0;
+  std::array<double, 6> scale{1, 1, 1, 1, 1, 1};
+  bool given = false;
+  SourcePos pos;
+};
+
 /// Output requests (0 = not requested).
 struct Database {
   double glstat_dt = 0, nodout_dt = 0, rwforc_dt = 0, d3plot_dt = 0;
@@ -319,6 +330,7 @@ struct Model {
   Termination termination;
   Timestep timestep;
   BulkViscosity bulk_viscosity;
+  DampingGlobal damping;
   Database database;
   /// Keywords the reader did not support (only kept with --ignore-unsupported).
   std::vector<SourcePos> unsupported;

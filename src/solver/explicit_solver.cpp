@@ -267,6 +267,27 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
   auto& n = state_.nodes;
   // Free update v += h M^-1 f (and w += h I^-1 m on nodes with rotations).
   kick_free(n, h);
+  // Mass-proportional damping (*DAMPING_GLOBAL), implicit over h: v / (1 + D h) on every
+  // deformable node (rigid bodies below); the kinetic energy it takes is the damping energy.
+  std::array<double, 6> damp{};
+  const double d_t = setup_.damping.at(t_target);
+  if (d_t > 0.0) {
+    for (int c = 0; c < 6; ++c) damp[c] = d_t * setup_.damping.scale[c];
+    double taken = 0.0;
+    const std::size_t nn = n.x.size();
+    const bool rot = n.has_rotations();
+    for (std::size_t i = 0; i < nn; ++i) {
+      if (rigid_node_[i] || n.mass[i] <= 0.0) continue;
+      for (int c = 0; c < (rot ? 6 : 3); ++c) {
+        std::vector<double>& v = velocity_component(n, c);
+        const double m = inertia_component(n, c, i);
+        const double before = v[i];
+        v[i] = before / (1.0 + damp[c] * h);
+        taken += 0.5 * m * (before * before - v[i] * v[i]);
+      }
+    }
+    state_.energy.damping += taken;
+  }
   // Velocity boundary conditions, on any of the six components. The reaction
   // R = m (v_bc - v_free) / h acts over the half step while the velocity goes from v_before to
   // v_bc: its work is R h (v_before + v_bc) / 2 (zero for a fixed component).
@@ -277,6 +298,12 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
     std::vector<double>& v = velocity_component(n, bc.dof);
     const double f = force_component(n, bc.dof, i);
     const double m = inertia_component(n, bc.dof, i);
+    if (d_t > 0.0 && m > 0.0 && !rigid_node_[i]) {
+      // A component the condition sets takes no damping: undo it (and its energy).
+      const double damped = v[i];
+      v[i] = damped * (1.0 + damp[bc.dof] * h);
+      state_.energy.damping -= 0.5 * m * (v[i] * v[i] - damped * damped);
+    }
     const double v_free = v[i];
     const double v_before = m > 0.0 ? v_free - h * f / m : v_free;
     double v_bc = 0.0;
@@ -292,7 +319,8 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
   }
   for (std::size_t b = 0; b < rigid_.size(); ++b)
     work += rigid_[b].kick(state_.rigid_bodies[b], n, h, t_target, state_.time,
-                           to_full_step ? state_.dt_prev : state_.dt, to_full_step);
+                           to_full_step ? state_.dt_prev : state_.dt, to_full_step, damp,
+                           d_t > 0.0 ? &state_.energy.damping : nullptr);
   return work;
 }
 

@@ -59,7 +59,8 @@ RigidBody::State RigidBody::initialize(const NodalState& n) {
 }
 
 double RigidBody::kick(State& st, NodalState& n, double h, double t_target, double t_now,
-                       double dt_next, bool to_full_step) const {
+                       double dt_next, bool to_full_step, const std::array<double, 6>& damping,
+                       double* damped) const {
   const Vec3& com = st.com;
   const Mat3& inertia = st.inertia;
   Vec3& v = st.v;
@@ -78,6 +79,15 @@ double RigidBody::kick(State& st, NodalState& n, double h, double t_target, doub
   // m dv/dt = F;  I dw/dt = M - w x I w
   v = v + (h / mass) * f;
   omega = omega + h * solve(inertia, mo - cross(omega, matvec(inertia, omega)));
+  if (damped) {
+    // Mass-proportional damping of the body's motion, implicit over h: v / (1 + D h).
+    const double e0 = 0.5 * mass * dot(v, v) + 0.5 * dot(omega, matvec(inertia, omega));
+    for (int d = 0; d < 3; ++d) {
+      v[d] /= 1.0 + damping[d] * h;
+      omega[d] /= 1.0 + damping[3 + d] * h;
+    }
+    *damped += e0 - (0.5 * mass * dot(v, v) + 0.5 * dot(omega, matvec(inertia, omega)));
+  }
   const Vec3 v_free = v, w_free = omega;
   for (int d = 0; d < 3; ++d) {
     if (fixed[d]) v[d] = 0.0;

@@ -43,8 +43,12 @@ struct RigidBody {
   State initialize(const NodalState& n);
   /// Velocity kick over h with the nodal forces, then constraints and prescribed motions at
   /// t_target; sets the nodes' velocities v + omega x r. Returns the work of the constraints.
+  /// `damping`: mass-proportional damping rate of each component (x, y, z, rx, ry, rz; zero for
+  /// none), applied to the free motion before the constraints; the kinetic energy it takes is
+  /// added to `damped`.
   double kick(State& st, NodalState& n, double h, double t_target, double t_now, double dt_next,
-              bool to_full_step) const;
+              bool to_full_step, const std::array<double, 6>& damping = {},
+              double* damped = nullptr) const;
   /// Moves the body and its nodes over dt: x_c += dt v, rotation by dt omega (Rodrigues).
   void drift(State& st, NodalState& n, double dt) const;
 };

@@ -758,6 +758,12 @@ Setup build_setup(const model::Model& model) {
     s.contacts.push_back(std::move(cs));
   }
 
+  if (model.damping.given) {
+    s.damping.curve = curve_of(s.curves, model.damping.lcid, model.damping.pos, "LCID");
+    // With a curve, VALDMP is unused: the curve gives D(t).
+    s.damping.sf = s.damping.curve ? 1.0 : model.damping.valdmp;
+    s.damping.scale = model.damping.scale;
+  }
   for (std::size_t k = 0; k < model.database.history_nodes.size(); ++k)
     s.history_nodes.push_back(
         node_of(s, model.database.history_nodes[k], model.database.history_pos[k], "NID"));

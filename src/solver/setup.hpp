@@ -97,6 +97,14 @@ struct Setup {
   std::vector<ContactSetup> contacts;
   std::vector<RigidBody> rigid_bodies; ///< mass and motion set by the solver from the nodes
   std::vector<Index> history_nodes;
+  /// *DAMPING_GLOBAL: D(t) = sf * curve(t) (no curve: sf), per component scale (0-2
+  /// translations, 3-5 rotations); sf = 0: none.
+  struct Damping {
+    const model::Curve* curve = nullptr;
+    double sf = 0.0;
+    std::array<double, 6> scale{1, 1, 1, 1, 1, 1};
+    double at(double t) const { return curve ? sf * curve->eval(t) : sf; }
+  } damping;
   /// Initial nodal velocities (3 per node) and angular velocities (3 per node, meshes with
   /// rotations; a generated rigid rotation gives every node its OMEGA n).
   std::vector<double> v0, w0;

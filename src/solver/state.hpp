@@ -63,13 +63,16 @@ struct Energies {
   double contact = 0;
   /// Rigid walls: stored penalty energy plus friction dissipated (glstat's stonewall energy).
   double rigidwall = 0;
+  /// Mass-proportional damping (*DAMPING_GLOBAL): kinetic energy taken so far (glstat's
+  /// system damping energy).
+  double damping = 0;
   double external_work = 0;
   /// Work of all contact and rigid-wall forces taken from the structure, integrated from the
   /// nodal forces and velocities: contact + rigidwall follow it while the penalty method
   /// neither makes nor loses energy (onset, release), so the two differ by exactly that.
   double contact_work = 0;
   double initial = 0; ///< total() at t = 0
-  double total() const { return kinetic + internal + hourglass + contact + rigidwall; }
+  double total() const { return kinetic + internal + hourglass + contact + rigidwall + damping; }
   /// Energy ratio total / (E_0 + W_ext), exactly 1 at t = 0.
   double ratio() const {
     const double ref = initial + external_work;

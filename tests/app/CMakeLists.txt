@@ -20,7 +20,7 @@ add_test(NAME app.results_open_in_meshio
                  ${out}/results.e 404 100 1)
 set_tests_properties(app.results_open_in_meshio PROPERTIES FIXTURES_REQUIRED app_run)
 add_test(NAME app.histories_written
-         COMMAND sh -c "head -1 ${out}/glstat.csv | grep -qx 'time,cycle,dt,kinetic,internal,hourglass,contact,rigidwall,external_work,total,energy_ratio,contact_stored,friction,damping,released,contact_work' && head -1 ${out}/rwforc.csv | grep -qx 'time,wall,fx,fy,fz' && head -1 ${out}/nodout.csv | grep -qx 'time,node,x,y,z,vx,vy,vz' && ! ls ${out} | grep -q partial")
+         COMMAND sh -c "head -1 ${out}/glstat.csv | grep -qx 'time,cycle,dt,kinetic,internal,hourglass,contact,rigidwall,external_work,total,energy_ratio,contact_stored,friction,damping,released,contact_work,system_damping' && head -1 ${out}/rwforc.csv | grep -qx 'time,wall,fx,fy,fz' && head -1 ${out}/nodout.csv | grep -qx 'time,node,x,y,z,vx,vy,vz' && ! ls ${out} | grep -q partial")
 set_tests_properties(app.histories_written PROPERTIES FIXTURES_REQUIRED app_run)
 add_test(NAME app.bad_input_exits_2
          COMMAND ${expect} 2 "bad_density.k:.*RO" $<TARGET_FILE:crumple> check

@@ -129,3 +129,36 @@ TEST(ErrorTermination, NamesElementPartCycleAndTime) {
     EXPECT_NE(msg.find("time"), std::string::npos) << msg;
   }
 }
+
+TEST(Loads, GlobalMassDampingDecaysAFreeMotion) {
+  // *DAMPING_GLOBAL on a free column moving as a rigid body: m dv/dt = -D m v, so
+  // v = v0 exp(-D t), with D constant (VALDMP) or from a curve (here D doubles at t1). The
+  // energy taken is the system damping energy: the balance stays 1.
+  for (const bool curve : {false, true}) {
+    const double v0 = 1000.0, D = 2000.0, t_end = 1e-3;
+    std::string extra = "*CONTROL_TERMINATION\n" + std::to_string(t_end) + "\n";
+    extra += "*INITIAL_VELOCITY\n0\n0,0," + std::to_string(v0) + "\n";
+    if (curve)
+      extra +=
+          "*DAMPING_GLOBAL\n7\n*DEFINE_CURVE\n7\n0,2000\n0.0005,2000\n0.00050001,4000\n1,4000\n";
+    else
+      extra += "*DAMPING_GLOBAL\n0," + std::to_string(D) + "\n";
+    const model::Model m = io::read_deck_string(column_deck(2, extra), "damped.k");
+    solver::Solver s(m, {});
+    double ratio_min = 1e9, ratio_max = -1e9;
+    const auto how = s.run([&](const solver::Solver& sv, bool) {
+      ratio_min = std::min(ratio_min, sv.state().energy.ratio());
+      ratio_max = std::max(ratio_max, sv.state().energy.ratio());
+    });
+    ASSERT_EQ(how, solver::Termination::Normal) << s.error_message();
+    const double t = s.state().time;
+    const double expect =
+        curve ? v0 * std::exp(-D * 0.0005 - 2 * D * (t - 0.0005)) : v0 * std::exp(-D * t);
+    EXPECT_NEAR(s.state().nodes.vz[0] / expect, 1.0, 1e-3);
+    EXPECT_GT(ratio_min, 1.0 - 1e-9);
+    EXPECT_LT(ratio_max, 1.0 + 1e-9);
+    EXPECT_GT(s.state().energy.damping, 0.0);
+    std::printf("global damping (%s): v/v_exact %.6f, energy ratio %.10f..%.10f\n",
+                curve ? "curve" : "VALDMP", s.state().nodes.vz[0] / expect, ratio_min, ratio_max);
+  }
+}

@@ -341,3 +341,91 @@ TEST(Shell, FastPunchDoesNotPassThroughAThinPlate) {
               speed * 1e-3, speed * dt / h, velocity.end, velocity.worst, geometric.end,
               geometric.worst);
 }
+
+namespace {
+
+/// Settled centre deflection of a square steel plate (side a, thickness h, n x n shells) under
+/// a uniform pressure q applied suddenly at t = 0, with *DAMPING_GLOBAL at 30 % of the first
+/// mode's critical damping; `clamped` edges, else simply supported (w fixed, rotations free,
+/// the in-plane motion normal to each edge held).
+double plate_deflection(bool clamped, double q, double& ratio_min, double& ratio_max) {
+  const double a = 1.0, h = 0.01, E = 2.1e11, nu = 0.3, rho = 7850.0;
+  const int n = 16;
+  const double D = E * h * h * h / (12.0 * (1.0 - nu * nu));
+  const double pi = std::acos(-1.0);
+  const double omega = (clamped ? 1.8 : 1.0) * pi * pi * 2.0 / (a * a) * std::sqrt(D / (rho * h));
+  const double damping = 2.0 * 0.3 * omega;
+  const double endtim = 12.0 / (0.3 * omega);
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + fmt::format("{:.10g},0\n", endtim);
+  d += "*PART\nplate\n1,1,1\n*SECTION_SHELL\n1,2,0.833,3\n";
+  d += fmt::format("{0},{0},{0},{0}\n", h);
+  d += fmt::format("*MAT_ELASTIC\n1,{},{},{}\n", rho, E, nu);
+  d += fmt::format("*DAMPING_GLOBAL\n0,{:.10g}\n", damping);
+  d += "*DEFINE_CURVE\n1\n0,1\n1,1\n*LOAD_SEGMENT_SET\n1,1," + fmt::format("{}\n", q);
+  d += "*NODE\n";
+  auto id = [n](int i, int j) { return 1 + i + (n + 1) * j; };
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const bool xe = i == 0 || i == n, ye = j == 0 || j == n;
+      // Simply supported: z and the in-plane motion normal to the edge (TC 6 = z, x; 5 = y, z).
+      int tc = xe && ye ? 7 : xe ? 6 : ye ? 5 : 0;
+      int rc = 0;
+      if (clamped && (xe || ye)) tc = rc = 7;
+      d += fmt::format("{},{},{},0,{},{}\n", id(i, j), a * i / n, a * j / n, tc, rc);
+    }
+  d += "*ELEMENT_SHELL\n";
+  std::string seg = "*SET_SEGMENT\n1\n";
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const auto c =
+          fmt::format("{},{},{},{}", id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+      d += fmt::format("{},1,{}\n", 1 + i + n * j, c);
+      seg += c + "\n";
+    }
+  const model::Model m = io::read_deck_string(d + seg + "*END\n", "plate.k");
+  solver::Solver s(m, {});
+  const auto centre = s.setup().node_index.at(id(n / 2, n / 2));
+  ratio_min = 1e9;
+  ratio_max = -1e9;
+  // The ratio from 1 % of the run on: in the first cycles of a load applied to a body at rest
+  // both sides of the balance are a few round-offs of the final energy.
+  const auto how = s.run([&](const solver::Solver& sv, bool) {
+    if (sv.state().time < 0.01 * endtim) return;
+    ratio_min = std::min(ratio_min, sv.state().energy.ratio());
+    ratio_max = std::max(ratio_max, sv.state().energy.ratio());
+  });
+  EXPECT_EQ(how, solver::Termination::Normal) << s.error_message();
+  return -s.state().nodes.z[centre];
+}
+
+} // namespace
+
+TEST(Shell, SquarePlatesUnderUniformPressure) {
+  // Kirchhoff plates (Timoshenko & Woinowsky-Krieger, Theory of Plates and Shells, 1959):
+  // simply supported, the Navier series w = 16 q / (pi^6 D) sum_{m,n odd} (-1)^((m+n)/2-1) /
+  // (m n (m^2 + n^2)^2 / a^4) (0.00406 q a^4 / D); clamped, 0.00126 q a^4 / D (table 35,
+  // nu = 0.3). The settled deflection of the damped dynamic response within 5 %; q gives
+  // w/h of about 0.05, where membrane stiffening is negligible.
+  const double a = 1.0, h = 0.01, E = 2.1e11, nu = 0.3, q = 2000.0;
+  const double D = E * h * h * h / (12.0 * (1.0 - nu * nu));
+  const double pi = std::acos(-1.0);
+  double series = 0.0;
+  for (int m = 1; m < 200; m += 2)
+    for (int k = 1; k < 200; k += 2) {
+      const double sign = ((m + k) / 2 - 1) % 2 == 0 ? 1.0 : -1.0;
+      series += sign / (m * k * std::pow((m * m + k * k) / (a * a), 2));
+    }
+  const double w_ss = 16.0 * q / (std::pow(pi, 6) * D) * series;
+  const double w_clamped = 0.00126 * q * std::pow(a, 4) / D;
+  double r0, r1, c0, c1;
+  const double ss = plate_deflection(false, q, r0, r1);
+  const double cl = plate_deflection(true, q, c0, c1);
+  EXPECT_NEAR(ss / w_ss, 1.0, 0.05);
+  EXPECT_NEAR(cl / w_clamped, 1.0, 0.05);
+  EXPECT_GT(std::min(r0, c0), 0.99);
+  EXPECT_LT(std::max(r1, c1), 1.01);
+  std::printf("plates (16 x 16 shells): simply supported w %.5g / Navier %.5g = %.4f, clamped "
+              "w %.5g / %.5g = %.4f; energy ratio %.5f..%.5f\n",
+              ss, w_ss, ss / w_ss, cl, w_clamped, cl / w_clamped, std::min(r0, c0),
+              std::max(r1, c1));
+}

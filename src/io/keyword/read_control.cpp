@@ -79,6 +79,33 @@ void read_control_hourglass(ReadContext& ctx, const Block& block) {
   cards.expect_end();
 }
 
+/// `LCID VALDMP STX STY STZ SRX SRY SRZ`: mass-proportional damping of the whole model.
+void read_damping_global(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef layout[] = {{"LCID"}, {"VALDMP"}, {"STX"}, {"STY"},
+                                        {"STZ"},  {"SRX"},    {"SRY"}, {"SRZ"}};
+  model::DampingGlobal& d = ctx.model.damping;
+  check_once(d.pos, block);
+  CardStream cards(block);
+  const Card c = cards.next(layout);
+  d.given = true;
+  d.pos = c.pos();
+  d.lcid = c.id("LCID");
+  d.valdmp = c.real("VALDMP");
+  if (d.valdmp < 0)
+    throw c.error("VALDMP", "damping must not be negative, got '" + c.text("VALDMP") + "'");
+  static constexpr std::string_view names[6] = {"STX", "STY", "STZ", "SRX", "SRY", "SRZ"};
+  bool any = false;
+  for (int k = 0; k < 6; ++k) {
+    d.scale[k] = c.real(names[k]);
+    if (d.scale[k] < 0)
+      throw c.error(names[k],
+                    "a scale factor must not be negative, got '" + c.text(names[k]) + "'");
+    any = any || d.scale[k] != 0.0;
+  }
+  if (!any) d.scale.fill(1.0); // all zero: every component damped alike
+  cards.expect_end();
+}
+
 /// Card 1 `WRPANG ESORT IRNXX ISTUPD THEORY BWC MITER PROJ`, optional cards 2-4. What Crumple's
 /// shells cannot honour is an error, never dropped.
 void read_control_shell(ReadContext& ctx, const Block& block) {

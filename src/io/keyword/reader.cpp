@@ -79,6 +79,7 @@ constexpr KeywordEntry keyword_table[] = {
     {"*CONTROL_TIMESTEP", "", read_control_timestep},
     {"*CONTROL_HOURGLASS", "", read_control_hourglass},
     {"*CONTROL_SHELL", "", read_control_shell},
+    {"*DAMPING_GLOBAL", "", read_damping_global},
     {"*CONTROL_BULK_VISCOSITY", "", read_control_bulk_viscosity},
     {"*CONTROL_CONTACT", "", read_control_contact},
     {"*DATABASE_GLSTAT", "", read_database_ascii},

@@ -40,6 +40,8 @@ public:
     check_loads();
     check_contacts();
     check_rigid_walls();
+    if (m_.damping.given && m_.damping.lcid != 0)
+      curve_exists(m_.damping.lcid, m_.damping.pos, "LCID of *DAMPING_GLOBAL");
     check_history();
     check_timestep();
   }

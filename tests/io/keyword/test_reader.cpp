@@ -395,8 +395,8 @@ TEST(ReadDeck, KeywordNamesAreCaseInsensitive) {
 TEST(ReadDeck, IgnoreUnsupportedRecordsKeywords) {
   const std::string extra = R"(*CONTACT_AUTOMATIC_GENERAL
          0         0         5
-*DAMPING_GLOBAL
-         0       0.1
+*DAMPING_PART_MASS
+         1         0       0.1
 )";
   ReadOptions opt;
   opt.ignore_unsupported = true;
@@ -406,7 +406,7 @@ TEST(ReadDeck, IgnoreUnsupportedRecordsKeywords) {
   EXPECT_EQ(m.unsupported[0].line, 22);
   EXPECT_EQ(m.unsupported[0].card, "*CONTACT_AUTOMATIC_GENERAL");
   EXPECT_EQ(m.unsupported[1].line, 24);
-  EXPECT_EQ(m.unsupported[1].card, "*DAMPING_GLOBAL");
+  EXPECT_EQ(m.unsupported[1].card, "*DAMPING_PART_MASS");
 }
 
 TEST(ReadDeck, InitialVelocityGenerationTargets) {
