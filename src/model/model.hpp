@@ -292,6 +292,17 @@ struct DampingGlobal {
   SourcePos pos;
 };
 
+/// *DAMPING_PART_MASS (_SET): mass-proportional damping of a part's (or a part set's) share of
+/// its nodes' masses, D(t) = SF * curve LCID; FLAG 1 gives the component scales.
+struct DampingPartMass {
+  Id id = 0;
+  bool is_set = false;
+  Id lcid = 0;
+  double sf = 1.0;
+  std::array<double, 6> scale{1, 1, 1, 1, 1, 1};
+  SourcePos pos;
+};
+
 /// Output requests (0 = not requested).
 struct Database {
   double glstat_dt = 0, nodout_dt = 0, rwforc_dt = 0, d3plot_dt = 0;
@@ -331,6 +342,7 @@ struct Model {
   Timestep timestep;
   BulkViscosity bulk_viscosity;
   DampingGlobal damping;
+  std::vector<DampingPartMass> part_damping;
   Database database;
   /// Keywords the reader did not support (only kept with --ignore-unsupported).
   std::vector<SourcePos> unsupported;

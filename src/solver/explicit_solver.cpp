@@ -269,20 +269,38 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
   kick_free(n, h);
   // Mass-proportional damping (*DAMPING_GLOBAL), implicit over h: v / (1 + D h) on every
   // deformable node (rigid bodies below); the kinetic energy it takes is the damping energy.
+  // *DAMPING_PART_MASS adds its parts' rates, weighted by their share of each node's mass.
   std::array<double, 6> damp{};
   const double d_t = setup_.damping.at(t_target);
-  if (d_t > 0.0) {
-    for (int c = 0; c < 6; ++c) damp[c] = d_t * setup_.damping.scale[c];
+  const bool part_damping = !setup_.part_damping.empty();
+  const std::size_t nn = n.x.size();
+  if (part_damping) {
+    node_damping_.assign(6 * nn, 0.0);
+    for (const auto& pd : setup_.part_damping) {
+      const double d = pd.sf * pd.curve->eval(t_target);
+      for (std::size_t k = 0; k < pd.nodes.size(); ++k)
+        for (int c = 0; c < 6; ++c)
+          node_damping_[6 * pd.nodes[k] + c] += d * pd.scale[c] * pd.weight[k];
+    }
+  }
+  auto rate = [&](std::size_t i, int c) {
+    return part_damping ? damp[c] + node_damping_[6 * i + c] : damp[c];
+  };
+  const bool damped = d_t > 0.0 || part_damping;
+  if (damped) {
+    if (d_t > 0.0)
+      for (int c = 0; c < 6; ++c) damp[c] = d_t * setup_.damping.scale[c];
     double taken = 0.0;
-    const std::size_t nn = n.x.size();
     const bool rot = n.has_rotations();
     for (std::size_t i = 0; i < nn; ++i) {
       if (rigid_node_[i] || n.mass[i] <= 0.0) continue;
       for (int c = 0; c < (rot ? 6 : 3); ++c) {
+        const double r = rate(i, c);
+        if (r <= 0.0) continue;
         std::vector<double>& v = velocity_component(n, c);
         const double m = inertia_component(n, c, i);
         const double before = v[i];
-        v[i] = before / (1.0 + damp[c] * h);
+        v[i] = before / (1.0 + r * h);
         taken += 0.5 * m * (before * before - v[i] * v[i]);
       }
     }
@@ -298,11 +316,11 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
     std::vector<double>& v = velocity_component(n, bc.dof);
     const double f = force_component(n, bc.dof, i);
     const double m = inertia_component(n, bc.dof, i);
-    if (d_t > 0.0 && m > 0.0 && !rigid_node_[i]) {
+    if (damped && m > 0.0 && !rigid_node_[i]) {
       // A component the condition sets takes no damping: undo it (and its energy).
-      const double damped = v[i];
-      v[i] = damped * (1.0 + damp[bc.dof] * h);
-      state_.energy.damping -= 0.5 * m * (v[i] * v[i] - damped * damped);
+      const double was = v[i];
+      v[i] = was * (1.0 + rate(i, bc.dof) * h);
+      state_.energy.damping -= 0.5 * m * (v[i] * v[i] - was * was);
     }
     const double v_free = v[i];
     const double v_before = m > 0.0 ? v_free - h * f / m : v_free;

@@ -167,6 +167,7 @@ private:
   CornerAssembly corners_;
   std::vector<double> corner_force_;  ///< 3 per corner (one thread: per corner of a chunk)
   std::vector<double> corner_moment_; ///< as corner_force_, moments (meshes with rotations)
+  std::vector<double> node_damping_;  ///< *DAMPING_PART_MASS rate of each node's 6 components
   std::vector<element::ElementReduction> partial_; ///< each chunk's reduction, scratch
   double tssfac_ = 0.9;
   double dt_min_factor_ = 1e-3;

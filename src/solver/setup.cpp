@@ -764,6 +764,36 @@ Setup build_setup(const model::Model& model) {
     s.damping.sf = s.damping.curve ? 1.0 : model.damping.valdmp;
     s.damping.scale = model.damping.scale;
   }
+  if (!model.part_damping.empty()) {
+    const std::vector<double> total = lumped_masses(mesh);
+    for (const auto& pd : model.part_damping) {
+      Setup::PartDamping d;
+      d.curve = curve_of(s.curves, pd.lcid, pd.pos, "LCID");
+      d.sf = pd.sf;
+      d.scale = pd.scale;
+      std::vector<model::Id> parts{pd.id};
+      if (pd.is_set) parts = model.part_sets.at(pd.id).parts;
+      // The parts' share of each node's mass.
+      std::vector<double> share(mesh.num_nodes(), 0.0);
+      for (const auto& b : mesh.blocks) {
+        if (std::find(parts.begin(), parts.end(), b.part_id) == parts.end()) continue;
+        Mesh one;
+        one.node_id = mesh.node_id;
+        one.x0 = mesh.x0;
+        one.y0 = mesh.y0;
+        one.z0 = mesh.z0;
+        one.blocks.push_back(b);
+        const std::vector<double> m = lumped_masses(one);
+        for (std::size_t i = 0; i < m.size(); ++i) share[i] += m[i];
+      }
+      for (std::size_t i = 0; i < share.size(); ++i)
+        if (share[i] > 0.0 && total[i] > 0.0) {
+          d.nodes.push_back(static_cast<Index>(i));
+          d.weight.push_back(share[i] / total[i]);
+        }
+      s.part_damping.push_back(std::move(d));
+    }
+  }
   for (std::size_t k = 0; k < model.database.history_nodes.size(); ++k)
     s.history_nodes.push_back(
         node_of(s, model.database.history_nodes[k], model.database.history_pos[k], "NID"));

@@ -105,6 +105,16 @@ struct Setup {
     std::array<double, 6> scale{1, 1, 1, 1, 1, 1};
     double at(double t) const { return curve ? sf * curve->eval(t) : sf; }
   } damping;
+  /// *DAMPING_PART_MASS: D(t) = sf curve(t) on the nodes of a part, each weighted by the part's
+  /// share of the node's mass.
+  struct PartDamping {
+    const model::Curve* curve = nullptr;
+    double sf = 1.0;
+    std::array<double, 6> scale{1, 1, 1, 1, 1, 1};
+    std::vector<Index> nodes;
+    std::vector<double> weight;
+  };
+  std::vector<PartDamping> part_damping;
   /// Initial nodal velocities (3 per node) and angular velocities (3 per node, meshes with
   /// rotations; a generated rigid rotation gives every node its OMEGA n).
   std::vector<double> v0, w0;

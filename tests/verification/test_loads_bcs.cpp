@@ -132,9 +132,11 @@ TEST(ErrorTermination, NamesElementPartCycleAndTime) {
 
 TEST(Loads, GlobalMassDampingDecaysAFreeMotion) {
   // *DAMPING_GLOBAL on a free column moving as a rigid body: m dv/dt = -D m v, so
-  // v = v0 exp(-D t), with D constant (VALDMP) or from a curve (here D doubles at t1). The
+  // v = v0 exp(-D t), with D constant (VALDMP) or from a curve (here D doubles at t1); and
+  // *DAMPING_PART_MASS with the same curve on the column's part (all of every node's mass). The
   // energy taken is the system damping energy: the balance stays 1.
-  for (const bool curve : {false, true}) {
+  for (const int variant : {0, 1, 2}) {
+    const bool curve = variant > 0;
     const double v0 = 1000.0, D = 2000.0, t_end = 1e-3;
     std::string extra = "*CONTROL_TERMINATION\n" + std::to_string(t_end) + "\n";
     extra += "*INITIAL_VELOCITY\n0\n0,0," + std::to_string(v0) + "\n";
@@ -158,7 +160,10 @@ TEST(Loads, GlobalMassDampingDecaysAFreeMotion) {
     EXPECT_GT(ratio_min, 1.0 - 1e-9);
     EXPECT_LT(ratio_max, 1.0 + 1e-9);
     EXPECT_GT(s.state().energy.damping, 0.0);
-    std::printf("global damping (%s): v/v_exact %.6f, energy ratio %.10f..%.10f\n",
-                curve ? "curve" : "VALDMP", s.state().nodes.vz[0] / expect, ratio_min, ratio_max);
+    std::printf("mass damping (%s): v/v_exact %.6f, energy ratio %.10f..%.10f\n",
+                variant == 0   ? "global, VALDMP"
+                : variant == 1 ? "global, curve"
+                               : "part, curve",
+                s.state().nodes.vz[0] / expect, ratio_min, ratio_max);
   }
 }

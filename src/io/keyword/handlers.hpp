@@ -106,6 +106,7 @@ void read_control_timestep(ReadContext& ctx, const Block& block);
 void read_control_hourglass(ReadContext& ctx, const Block& block);
 void read_control_shell(ReadContext& ctx, const Block& block);
 void read_damping_global(ReadContext& ctx, const Block& block);
+void read_damping_part_mass(ReadContext& ctx, const Block& block);
 void read_control_bulk_viscosity(ReadContext& ctx, const Block& block);
 void read_control_contact(ReadContext& ctx, const Block& block);
 void read_database_ascii(ReadContext& ctx, const Block& block);

@@ -106,6 +106,38 @@ void read_damping_global(ReadContext& ctx, const Block& block) {
   cards.expect_end();
 }
 
+/// `PID LCID SF FLAG` (`_SET`: PSID), and with FLAG 1 the card `STX STY STZ SRX SRY SRZ`.
+void read_damping_part_mass(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef card1[] = {{"PID"}, {"LCID"}, {"SF"}, {"FLAG"}};
+  static constexpr FieldDef card2[] = {{"STX"}, {"STY"}, {"STZ"}, {"SRX"}, {"SRY"}, {"SRZ"}};
+  const bool is_set = block.has_option("SET");
+  for (CardStream cards(block); cards.more();) {
+    const Card c = cards.next(card1);
+    model::DampingPartMass d;
+    d.is_set = is_set;
+    d.id = c.positive_id("PID");
+    d.lcid = c.id("LCID");
+    if (d.lcid <= 0) throw c.error("LCID", "a damping curve is required");
+    d.sf = c.real("SF", 1.0);
+    if (d.sf == 0) d.sf = 1.0;
+    if (d.sf < 0) throw c.error("SF", "must not be negative, got '" + c.text("SF") + "'");
+    const int flag = c.integer("FLAG");
+    if (flag != 0 && flag != 1) throw c.unsupported("FLAG", c.text("FLAG"));
+    if (flag == 1) {
+      const Card s = cards.next(card2);
+      static constexpr std::string_view names[6] = {"STX", "STY", "STZ", "SRX", "SRY", "SRZ"};
+      for (int k = 0; k < 6; ++k) {
+        d.scale[k] = s.real(names[k]);
+        if (d.scale[k] < 0)
+          throw s.error(names[k],
+                        "a scale factor must not be negative, got '" + s.text(names[k]) + "'");
+      }
+    }
+    d.pos = c.pos();
+    ctx.model.part_damping.push_back(d);
+  }
+}
+
 /// Card 1 `WRPANG ESORT IRNXX ISTUPD THEORY BWC MITER PROJ`, optional cards 2-4. What Crumple's
 /// shells cannot honour is an error, never dropped.
 void read_control_shell(ReadContext& ctx, const Block& block) {

@@ -80,6 +80,7 @@ constexpr KeywordEntry keyword_table[] = {
     {"*CONTROL_HOURGLASS", "", read_control_hourglass},
     {"*CONTROL_SHELL", "", read_control_shell},
     {"*DAMPING_GLOBAL", "", read_damping_global},
+    {"*DAMPING_PART_MASS", "SET", read_damping_part_mass},
     {"*CONTROL_BULK_VISCOSITY", "", read_control_bulk_viscosity},
     {"*CONTROL_CONTACT", "", read_control_contact},
     {"*DATABASE_GLSTAT", "", read_database_ascii},

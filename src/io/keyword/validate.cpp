@@ -40,6 +40,25 @@ public:
     check_loads();
     check_contacts();
     check_rigid_walls();
+    for (const auto& d : m_.part_damping) {
+      const std::string kw = d.is_set ? "*DAMPING_PART_MASS_SET" : "*DAMPING_PART_MASS";
+      curve_exists(d.lcid, d.pos, of("LCID", kw));
+      std::vector<Id> parts{d.id};
+      if (d.is_set) {
+        const auto set = m_.part_sets.find(d.id);
+        if (set == m_.part_sets.end())
+          throw InputError(d.pos, of("PSID", kw), "undefined part set " + std::to_string(d.id));
+        parts = set->second.parts;
+      }
+      for (Id p : parts) {
+        if (!m_.parts.contains(p))
+          throw InputError(d.pos, of("PID", kw), "undefined part " + std::to_string(p));
+        if (is_rigid_part(p))
+          throw InputError(d.pos, of("PID", kw),
+                           "part " + std::to_string(p) +
+                               " is rigid (*MAT_RIGID): damp a rigid body with *DAMPING_GLOBAL");
+      }
+    }
     if (m_.damping.given && m_.damping.lcid != 0)
       curve_exists(m_.damping.lcid, m_.damping.pos, "LCID of *DAMPING_GLOBAL");
     check_history();

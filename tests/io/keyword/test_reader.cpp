@@ -395,8 +395,8 @@ TEST(ReadDeck, KeywordNamesAreCaseInsensitive) {
 TEST(ReadDeck, IgnoreUnsupportedRecordsKeywords) {
   const std::string extra = R"(*CONTACT_AUTOMATIC_GENERAL
          0         0         5
-*DAMPING_PART_MASS
-         1         0       0.1
+*DAMPING_FREQUENCY_RANGE
+      0.01       1.0     100.0
 )";
   ReadOptions opt;
   opt.ignore_unsupported = true;
@@ -406,7 +406,7 @@ TEST(ReadDeck, IgnoreUnsupportedRecordsKeywords) {
   EXPECT_EQ(m.unsupported[0].line, 22);
   EXPECT_EQ(m.unsupported[0].card, "*CONTACT_AUTOMATIC_GENERAL");
   EXPECT_EQ(m.unsupported[1].line, 24);
-  EXPECT_EQ(m.unsupported[1].card, "*DAMPING_PART_MASS");
+  EXPECT_EQ(m.unsupported[1].card, "*DAMPING_FREQUENCY_RANGE");
 }
 
 TEST(ReadDeck, InitialVelocityGenerationTargets) {
