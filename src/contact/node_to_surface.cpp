@@ -298,14 +298,23 @@ Vec3 NodeToSurface::pair_force(const NodalView& view, std::size_t k, double dt, 
       const SegmentPoints po = old_points(view, s, dt);
       const Projection before = project(po, x_old, k, s);
       // Behind at both ends of the step: no crossing, unless the node started on the surface
-      // within a touching tolerance (a node resting on a surface that vibrates).
-      if (before.gap < -kTouch * pl.size) continue;
-      const double tau = std::max(0.0, before.gap) / (std::max(0.0, before.gap) - now.gap);
+      // within a touching tolerance (a node resting on a surface that vibrates), or the face is
+      // a shell's and the node came in sideways, within the shell's contact thickness, from
+      // beyond the face's edge (a free edge or a fold): then it meets the face where it is.
+      bool sideways = false;
+      if (before.gap < -kTouch * pl.size) {
+        if (!two_sided(s) || before.inside(0.05) || -now.gap >= 2.0 * h) continue;
+        sideways = true;
+      }
+      const double tau =
+          sideways ? 1.0 : std::max(0.0, before.gap) / (std::max(0.0, before.gap) - now.gap);
       if (tau >= best) continue;
-      SegmentPoints pm;
-      for (int a = 0; a < 4; ++a) pm[a] = po[a] + tau * (pn[a] - po[a]);
-      const Projection at = project_on_segment(pm, x_old + tau * (x - x_old));
-      if (!at.inside(1e-3)) continue;
+      if (!sideways) {
+        SegmentPoints pm;
+        for (int a = 0; a < 4; ++a) pm[a] = po[a] + tau * (pn[a] - po[a]);
+        const Projection at = project_on_segment(pm, x_old + tau * (x - x_old));
+        if (!at.inside(1e-3)) continue;
+      }
       best = tau;
       p.segment = s;
       proj = now;

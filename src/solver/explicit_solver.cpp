@@ -471,32 +471,22 @@ void Solver::compute_element_forces() {
       const std::size_t at = 3 * (corners_.block_base[ch.block] + npe * kLanes * ch.batch_begin);
       element_chunk(c, corner_force_.data() + at, rotations ? corner_moment_.data() + at : nullptr);
     });
+    // Node i's corners of `corner` (3 per corner) summed in the canonical order.
+    auto gather = [&](const std::vector<double>& corner, std::size_t i, double& x, double& y,
+                      double& z) {
+      x = y = z = 0.0;
+      for (std::int64_t k = corners_.offset[i]; k < corners_.offset[i + 1]; ++k) {
+        const double* f = corner.data() + 3 * static_cast<std::size_t>(corners_.list[k]);
+        x += f[0];
+        y += f[1];
+        z += f[2];
+      }
+    };
     pool_->run((nn + kNodesPerChunk - 1) / kNodesPerChunk, [&](std::size_t c) {
       const std::size_t end = std::min(nn, (c + 1) * kNodesPerChunk);
-      const double* cf = corner_force_.data();
       for (std::size_t i = c * kNodesPerChunk; i < end; ++i) {
-        double fx = 0.0, fy = 0.0, fz = 0.0;
-        for (std::int64_t k = corners_.offset[i]; k < corners_.offset[i + 1]; ++k) {
-          const double* f = cf + 3 * static_cast<std::size_t>(corners_.list[k]);
-          fx += f[0];
-          fy += f[1];
-          fz += f[2];
-        }
-        n.fix[i] = fx;
-        n.fiy[i] = fy;
-        n.fiz[i] = fz;
-        if (!rotations) continue;
-        const double* cm = corner_moment_.data();
-        double mx = 0.0, my = 0.0, mz = 0.0;
-        for (std::int64_t k = corners_.offset[i]; k < corners_.offset[i + 1]; ++k) {
-          const double* m = cm + 3 * static_cast<std::size_t>(corners_.list[k]);
-          mx += m[0];
-          my += m[1];
-          mz += m[2];
-        }
-        n.mix[i] = mx;
-        n.miy[i] = my;
-        n.miz[i] = mz;
+        gather(corner_force_, i, n.fix[i], n.fiy[i], n.fiz[i]);
+        if (rotations) gather(corner_moment_, i, n.mix[i], n.miy[i], n.miz[i]);
       }
     });
   }

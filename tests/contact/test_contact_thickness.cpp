@@ -86,3 +86,37 @@ TEST(ContactThickness, InitialPenetrationOfTheOffsetSurfaceIsMovedBack) {
   EXPECT_NEAR(z[4], kSlaveHalf + kSegmentHalf, 1e-12);
   EXPECT_NEAR(x[4], 0.1, 1e-12);
 }
+
+TEST(ContactThickness, ShellFacesCatchANodeThatComesInSideways) {
+  // A shell (its face and the reversed face, contact half thicknesses as above) and a node
+  // sliding towards it in its plane at a height of 0.02, inside the contact thickness (0.03),
+  // from beyond its free edge: it never crosses the offset surface, so the crossing test alone
+  // would not see it; a shell face takes it where it is once it is over the face, and pushes
+  // it out of the shell's contact thickness on its own side (up). Both faces are candidates.
+  const double dt = 1e-4;
+  std::vector<double> x = {-1, 1, 1, -1, -1.2}, y = {-1, -1, 1, 1, 0.1}, z = {0, 0, 0, 0, 0.02};
+  std::vector<double> vx = {0, 0, 0, 0, 1.0}, vy(5, 0.0), vz(5, 0.0);
+  std::vector<double> mass = {1e6, 1e6, 1e6, 1e6, 1.0};
+  std::vector<double> fx(5), fy(5), fz(5);
+  NodeToSurface nts({4}, {Segment{{0, 1, 2, 3}}, Segment{{0, 3, 2, 1}}}, {1e4, 1e4}, 0.0,
+                    FrictionLaw{}, 0.0, 1e20, 0.5);
+  nts.set_thickness({kSlaveHalf}, {kSegmentHalf, kSegmentHalf});
+  nts.set_two_sided({1, 1});
+  auto st = nts.initial_state();
+  double highest = 0.0;
+  bool touched = false;
+  for (int cycle = 0; cycle < 20000; ++cycle) {
+    x[4] += dt * vx[4];
+    z[4] += dt * vz[4];
+    std::fill(fz.begin(), fz.end(), 0.0);
+    const NodalView view{x, y, z, vx, vy, vz, mass, fx, fy, fz};
+    nts.apply(st, view, dt * (cycle + 1), dt, ContactForm::Velocity);
+    touched = touched || NodeToSurface::active_count(st) > 0;
+    vz[4] += dt * fz[4] / mass[4];
+    highest = std::max(highest, z[4]);
+    if (x[4] > 0.0) break;
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_GT(highest, kSlaveHalf + kSegmentHalf); // out of the contact thickness, on its side
+  EXPECT_GT(vz[4], 0.0);
+}
