@@ -93,7 +93,7 @@ ElementState make_element_state(ElementType t, const material::Law& law,
   if (t == ElementType::Hex8 && controls.hourglass.form() == HourglassForm::Stiffness)
     s.hourglass = BatchedArray(count, 12);
   if (t == ElementType::Shell4) {
-    s.hourglass = BatchedArray(count, 5);
+    if (shell.hourglass.form() == HourglassForm::Stiffness) s.hourglass = BatchedArray(count, 5);
     s.thickness = BatchedArray(count, 1);
     for (std::size_t e = 0; e < count && e < thickness.size(); ++e)
       s.thickness.at(e, 0) = thickness[e];

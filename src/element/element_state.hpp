@@ -61,8 +61,8 @@ inline constexpr int kMaxStateVariables = 16;
 struct ElementState {
   BatchedArray stress;    ///< Cauchy stress at t^n, 6 per integration point (Voigt order)
   BatchedArray material;  ///< the law's declared variables, per integration point
-  BatchedArray hourglass; ///< hex: stiffness-form hourglass displacements (12), shell: the 5
-                          ///< hourglass resultants; else empty
+  BatchedArray hourglass; ///< stiffness form only: hex, the 12 hourglass displacements;
+                          ///< shell, the 5 hourglass resultants; else empty
   BatchedArray thickness; ///< shell: current thickness (1 per element), else empty
   friend bool operator==(const ElementState&, const ElementState&) = default;
 };

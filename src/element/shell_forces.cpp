@@ -116,6 +116,7 @@ ElementReduction forces(const Law& law, const ShellControls& sc, std::span<const
   const double plate = young / (1.0 - nu * nu);
   const double kappa = sc.shrf;
   const double qh = sc.hourglass.qh;
+  const bool viscous = sc.hourglass.form() == HourglassForm::Viscous;
   const int nip = sc.nip;
   const auto vars = law.state_variables();
   const int nsv = static_cast<int>(vars.size());
@@ -294,8 +295,8 @@ ElementReduction forces(const Law& law, const ShellControls& sc, std::span<const
       }
 
       // Hourglass control (Belytschko & Tsay 1983; LS-DYNA theory manual): modes
-      // gamma = h - (h.x) B1 - (h.y) B2, rates of bending, w and membrane modes, resultants
-      // integrated incrementally with stiffnesses scaled by QH.
+      // gamma = h - (h.x) B1 - (h.y) B2, rates of bending, w and membrane modes, resisted by
+      // resultants from stiffnesses scaled by QH: viscous (IHQ 1-3) or stiffness (IHQ 4-5).
       if (qh > 0.0 && !triangle) {
         double hx = 0.0, hy = 0.0, bb = 0.0;
         for (int a = 0; a < 4; ++a) {
@@ -321,12 +322,22 @@ ElementReduction forces(const Law& law, const ShellControls& sc, std::span<const
         const double k[5] = {kb, kb, kw, km, km};
         double power = 0.0;
         double qh_res[5];
-        for (int m = 0; m < 5; ++m) {
-          double& q = hg[m * kLanes + l];
-          const double q_old = q;
-          q += dt * k[m] * qdot[m];
-          qh_res[m] = q;
-          power += 0.5 * (q_old + q) * qdot[m];
+        if (viscous) {
+          // IHQ 1-3: viscous, the resultants proportional to the mode rates with the
+          // stiffnesses times the element's time scale L / c (the stable step).
+          for (int m = 0; m < 5; ++m) {
+            qh_res[m] = dt_e * k[m] * qdot[m];
+            power += qh_res[m] * qdot[m];
+          }
+        } else {
+          // IHQ 4-5: stiffness, the resultants integrated from the rates.
+          for (int m = 0; m < 5; ++m) {
+            double& q = hg[m * kLanes + l];
+            const double q_old = q;
+            q += dt * k[m] * qdot[m];
+            qh_res[m] = q;
+            power += 0.5 * (q_old + q) * qdot[m];
+          }
         }
         red.d_hourglass += power * dt;
         for (int a = 0; a < 4; ++a) {

@@ -37,7 +37,7 @@ add_test(NAME app.error_termination_exits_3
 # A signal while the deck is still being read (0.05 s in) ends the job the same way, at cycle 0.
 set(early_out ${CMAKE_CURRENT_BINARY_DIR}/interrupted_early)
 add_test(NAME app.interrupt_during_setup_exits_130
-         COMMAND sh -c "rm -rf ${early_out}; timeout --preserve-status -s INT 0.05 $<TARGET_FILE:crumple> run ${PROJECT_SOURCE_DIR}/examples/taylor_bar.k -o ${early_out} >/dev/null; rc=$?; test $rc -eq 130 && test -s ${early_out}/results.partial.e && test ! -e ${early_out}/results.e")
+         COMMAND sh -c "rm -rf ${early_out}; bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_after_start.sh 0 $<TARGET_FILE:crumple> run ${PROJECT_SOURCE_DIR}/examples/taylor_bar.k -o ${early_out}; rc=$?; test $rc -eq 130 && test -s ${early_out}/results.partial.e && test ! -e ${early_out}/results.e")
 set(int_out ${CMAKE_CURRENT_BINARY_DIR}/interrupted)
 add_test(NAME app.interrupt_exits_130
-         COMMAND sh -c "rm -rf ${int_out}; timeout --preserve-status -s INT 2 $<TARGET_FILE:crumple> run ${PROJECT_SOURCE_DIR}/examples/taylor_bar.k -o ${int_out} >/dev/null; rc=$?; test $rc -eq 130 && test -s ${int_out}/results.partial.e && test ! -e ${int_out}/results.e")
+         COMMAND sh -c "rm -rf ${int_out}; bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_after_start.sh 2 $<TARGET_FILE:crumple> run ${PROJECT_SOURCE_DIR}/examples/taylor_bar.k -o ${int_out}; rc=$?; test $rc -eq 130 && test -s ${int_out}/results.partial.e && test ! -e ${int_out}/results.e")

@@ -142,6 +142,7 @@ double highest_frequency(double t, double qh, double nu) {
   const auto law = material::Law(material::Elastic::make(7.8e-9, 2.1e5, nu));
   ShellControls sc;
   sc.set_rule(3, ThicknessRule::Gauss);
+  sc.hourglass.ihq = 4; // the stiffness form: the one that adds stiffness
   sc.hourglass.qh = qh;
   const double rho = 7.8e-9, area = 1.0;
   const double m = rho * area * t / 4.0;
@@ -195,7 +196,8 @@ double highest_frequency(double t, double qh, double nu) {
 
 TEST(ShellForces, RotationalInertiaKeepsTheMembraneStableStep) {
   // The central-difference limit 2 / omega_max of a free element must not fall below the
-  // stable step the element reports (L / c, the membrane bound), for thin and thick shells.
+  // stable step the element reports (L / c, the membrane bound), for thin and thick shells,
+  // with and without the stiffness-form hourglass control.
   ShellGeometry g;
   g.area = 1.0;
   g.max_side = 1.0;

@@ -102,7 +102,9 @@ TEST(Shell, PlasticHingeMomentPlateau) {
   // angular velocity (no transverse load, so the moment is uniform) to ten times the yield
   // curvature; the moment per unit width approaches sigma_y h^2 / 4 (1 - (k_y/k)^2 / 3). With
   // NIP 9 Gauss points the through-thickness sum of the fully plastic moment is 1.8 % short of
-  // the exact integral; the tolerance is 3 %.
+  // the exact integral; the tolerance is 3 %. One element across the width: its twisting mode is
+  // an hourglass mode, which the stiffness form (IHQ 4) holds and the viscous default only
+  // damps (with it the moment is lost late in the rotation).
   Strip st;
   st.length = 0.1;
   st.nx = 10;
@@ -116,6 +118,7 @@ TEST(Shell, PlasticHingeMomentPlateau) {
   const double w0 = k_end * st.length / (total - 0.5 * ramp);
   st.endtim = total;
   st.extra = fmt::format("*DEFINE_CURVE\n1\n0,0\n{},{}\n{},{}\n", ramp, w0, 2 * total, w0);
+  st.extra += "*CONTROL_HOURGLASS\n4,0.1\n";
   st.extra += "*BOUNDARY_PRESCRIBED_MOTION_NODE\n";
   for (int j = 0; j <= st.ny; ++j) st.extra += fmt::format("{},6,0,1,-1.0\n", st.node(st.nx, j));
   const model::Model m = io::read_deck_string(st.deck(), "hinge.k");
