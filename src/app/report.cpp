@@ -95,6 +95,9 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
   if (solids) kinds = fmt::format("{} hex8 one-point", solids);
   if (shells) kinds += fmt::format("{}{} Belytschko-Tsay shells", solids ? ", " : "", shells);
   fmt::print(out, "Nodes     {}\nElements  {} ({})\n", mesh.num_nodes(), mesh.num_elements, kinds);
+  if (model.units.given)
+    fmt::print(out, "Units     length {}, time {}, mass {} (*CONTROL_UNITS)\n", model.units.length,
+               model.units.time, model.units.mass);
   fmt::print(out, "\n{:>8}  {:<24} {:>10} {:>14}  {:<30} {}\n", "part", "name", "elements", "mass",
              "material", "hourglass");
   double total_mass = 0.0;

@@ -303,6 +303,13 @@ struct DampingPartMass {
   SourcePos pos;
 };
 
+/// *CONTROL_UNITS: the deck's unit system, as named there (it does not scale the deck).
+struct ControlUnits {
+  std::string length, time, mass, temp;
+  bool given = false;
+  SourcePos pos;
+};
+
 /// Output requests (0 = not requested).
 struct Database {
   double glstat_dt = 0, nodout_dt = 0, rwforc_dt = 0, d3plot_dt = 0;
@@ -342,6 +349,7 @@ struct Model {
   Timestep timestep;
   BulkViscosity bulk_viscosity;
   DampingGlobal damping;
+  ControlUnits units;
   std::vector<DampingPartMass> part_damping;
   Database database;
   /// Keywords the reader did not support (only kept with --ignore-unsupported).

@@ -37,6 +37,15 @@ struct ReadContext {
     std::string field;
   };
   std::vector<NodeRange> node_ranges;
+  /// *SET_NODE_GENERAL entries, expanded once every node and element is known.
+  struct NodeGeneral {
+    Id set = 0;
+    std::string option; ///< ALL, NODE or PART
+    std::vector<Id> ids;
+    SourcePos pos;
+    std::string field;
+  };
+  std::vector<NodeGeneral> node_general;
 };
 
 /// Error for a second definition of an id: names both places.
@@ -74,8 +83,10 @@ void read_set_node_list(ReadContext& ctx, const Block& block);
 void read_set_node_list_generate(ReadContext& ctx, const Block& block);
 void read_set_part_list(ReadContext& ctx, const Block& block);
 void read_set_segment(ReadContext& ctx, const Block& block);
-/// Expands the *SET_NODE_LIST_GENERATE ranges to the nodes that exist.
+/// Expands the *SET_NODE_LIST_GENERATE ranges to the nodes that exist, and the
+/// *SET_NODE_GENERAL entries to their nodes.
 void expand_node_ranges(ReadContext& ctx);
+void read_set_node_general(ReadContext& ctx, const Block& block);
 
 // read_loads.cpp
 void read_boundary_spc(ReadContext& ctx, const Block& block);
@@ -106,6 +117,7 @@ void read_control_timestep(ReadContext& ctx, const Block& block);
 void read_control_hourglass(ReadContext& ctx, const Block& block);
 void read_control_shell(ReadContext& ctx, const Block& block);
 void read_damping_global(ReadContext& ctx, const Block& block);
+void read_control_units(ReadContext& ctx, const Block& block);
 void read_damping_part_mass(ReadContext& ctx, const Block& block);
 void read_control_bulk_viscosity(ReadContext& ctx, const Block& block);
 void read_control_contact(ReadContext& ctx, const Block& block);

@@ -79,6 +79,22 @@ void read_control_hourglass(ReadContext& ctx, const Block& block) {
   cards.expect_end();
 }
 
+/// `LENGTH TIME MASS TEMP` (text): the deck's units, for reports; the deck is not scaled.
+void read_control_units(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef layout[] = {{"LENGTH"}, {"TIME"}, {"MASS"}, {"TEMP"}};
+  model::ControlUnits& u = ctx.model.units;
+  check_once(u.pos, block);
+  CardStream cards(block);
+  const Card c = cards.next(layout);
+  u.given = true;
+  u.pos = c.pos();
+  u.length = c.text("LENGTH");
+  u.time = c.text("TIME");
+  u.mass = c.text("MASS");
+  u.temp = c.text("TEMP");
+  cards.skip_rest(); // optional card 2: user-defined units, for reports only
+}
+
 /// `LCID VALDMP STX STY STZ SRX SRY SRZ`: mass-proportional damping of the whole model.
 void read_damping_global(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef layout[] = {{"LCID"}, {"VALDMP"}, {"STX"}, {"STY"},

@@ -2,6 +2,9 @@
 #include "io/keyword/handlers.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <set>
+#include <span>
 
 namespace crumple::io::keyword {
 namespace {
@@ -93,7 +96,55 @@ void read_set_node_list_generate(ReadContext& ctx, const Block& block) {
   insert_unique(ctx.model.node_sets, set.id, std::move(set), c, "SID", "node set");
 }
 
+/// Card `SID`, then cards `OPTION E1 .. E7`: ALL (every node), NODE (the ids E1-E7), PART (the
+/// nodes of the elements of parts E1-E7). Other options (BOX, DELETE, SET_*, ...) are errors.
+void read_set_node_general(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef entry[] = {{"OPTION"}, {"E1"}, {"E2"}, {"E3"},
+                                       {"E4"},     {"E5"}, {"E6"}, {"E7"}};
+  CardStream cards(block);
+  model::NodeSet set;
+  const Card c = read_set_header(cards, block, set.id);
+  set.pos = c.pos();
+  while (cards.more()) {
+    const Card e = cards.next(entry);
+    std::string option = e.text("OPTION");
+    for (char& ch : option) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    if (option != "ALL" && option != "NODE" && option != "PART")
+      throw e.error("OPTION",
+                    "option '" + e.text("OPTION") + "' is not supported (ALL, NODE and PART are)");
+    ReadContext::NodeGeneral g{set.id, option, {}, e.pos(), e.field("E1")};
+    for (const FieldDef& f : std::span(entry).subspan(1)) {
+      const Id id = e.id(f.name);
+      if (id < 0) throw e.error(f.name, "id must be positive, got '" + e.text(f.name) + "'");
+      if (id != 0) g.ids.push_back(id);
+    }
+    ctx.node_general.push_back(std::move(g));
+  }
+  insert_unique(ctx.model.node_sets, set.id, std::move(set), c, "SID", "node set");
+}
+
 void expand_node_ranges(ReadContext& ctx) {
+  for (const ReadContext::NodeGeneral& g : ctx.node_general) {
+    std::vector<Id>& nodes = ctx.model.node_sets.at(g.set).nodes;
+    if (g.option == "ALL") {
+      nodes.insert(nodes.end(), ctx.model.nodes.id.begin(), ctx.model.nodes.id.end());
+    } else if (g.option == "NODE") {
+      nodes.insert(nodes.end(), g.ids.begin(), g.ids.end());
+    } else { // PART: the nodes of the parts' elements, each once
+      const std::set<Id> parts(g.ids.begin(), g.ids.end());
+      for (const Id p : parts)
+        if (!ctx.model.parts.contains(p))
+          throw InputError(g.pos, g.field, "undefined part " + std::to_string(p));
+      std::set<Id> found;
+      const auto& s = ctx.model.solids;
+      for (std::size_t k = 0; k < s.size(); ++k)
+        if (parts.contains(s.part[k])) found.insert(s.nodes[k].begin(), s.nodes[k].end());
+      const auto& sh = ctx.model.shells;
+      for (std::size_t k = 0; k < sh.size(); ++k)
+        if (parts.contains(sh.part[k])) found.insert(sh.nodes[k].begin(), sh.nodes[k].end());
+      nodes.insert(nodes.end(), found.begin(), found.end());
+    }
+  }
   if (ctx.node_ranges.empty()) return;
   std::vector<Id> ids = ctx.model.nodes.id;
   std::sort(ids.begin(), ids.end());

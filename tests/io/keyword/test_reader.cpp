@@ -450,3 +450,42 @@ TEST(ReadDeck, D3plotDtAndDefaults) {
 
 } // namespace
 } // namespace crumple::io
+
+namespace crumple::io {
+
+TEST(ReadDeck, SetNodeGeneralAndControlUnits) {
+  // *SET_NODE_GENERAL: ALL, NODE and PART entries, expanded once the deck is read (PART: the
+  // nodes of the part's elements, each once); *CONTROL_UNITS is recorded, the deck not scaled.
+  using test::cube_deck;
+  const std::string extra = R"(*SET_NODE_GENERAL_TITLE
+by part
+         7
+PART               1
+*SET_NODE_GENERAL
+         8
+NODE               2         5
+ALL
+*CONTROL_UNITS
+mm        sec       mtrc_ton
+)";
+  const model::Model m = read_deck_string(cube_deck("", extra), "general.k");
+  EXPECT_EQ(m.node_sets.at(7).nodes, (std::vector<model::Id>{1, 2, 3, 4, 5, 6, 7, 8}));
+  EXPECT_EQ(m.node_sets.at(8).nodes.size(), 10u);
+  EXPECT_EQ(m.node_sets.at(8).nodes[0], 2);
+  EXPECT_EQ(m.node_sets.at(8).nodes[1], 5);
+  EXPECT_TRUE(m.units.given);
+  EXPECT_EQ(m.units.length, "mm");
+  EXPECT_EQ(m.units.mass, "mtrc_ton");
+  EXPECT_DOUBLE_EQ(m.nodes.x[1], 1.0);
+  // Other options are errors naming the field.
+  try {
+    read_deck_string(cube_deck("", "*SET_NODE_GENERAL\n         9\nBOX                1\n"),
+                     "box.k");
+    ADD_FAILURE() << "no error for BOX";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("OPTION of *SET_NODE_GENERAL"), std::string::npos)
+        << e.what();
+  }
+}
+
+} // namespace crumple::io
