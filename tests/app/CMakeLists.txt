@@ -6,6 +6,10 @@ set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
 add_test(NAME app.help COMMAND ${expect} 0 "" $<TARGET_FILE:crumple> --help)
 add_test(NAME app.check COMMAND $<TARGET_FILE:crumple> check ${deck})
 set_tests_properties(app.check PROPERTIES PASS_REGULAR_EXPRESSION "Initial stable step")
+# The shell tube example: check lists its shell part (thickness, points, stable step, warping)
+# and the single-surface contact over both faces of its 1200 shells.
+add_test(NAME app.check_shell_tube
+         COMMAND sh -c "out=$($<TARGET_FILE:crumple> check ${PROJECT_SOURCE_DIR}/examples/shell_tube_crush.k) && echo \"$out\" | grep -q '1200 Belytschko-Tsay shells' && echo \"$out\" | grep -Eq '^ +1 +1.5 +1.5 +30001.4 +5 Gauss .* none$' && echo \"$out\" | grep -q '1240 slave nodes on 2400 segments'")
 # Contact interfaces in check's summary: each side's slave nodes and segments, the options set.
 add_test(NAME app.check_contact
          COMMAND $<TARGET_FILE:crumple> check
