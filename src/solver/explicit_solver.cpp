@@ -446,21 +446,19 @@ void Solver::compute_element_forces() {
       const std::size_t npe = b.nodes_per_element();
       const std::size_t first = npe * kLanes * ch.batch_begin;
       const std::size_t last = std::min(b.conn.size(), npe * kLanes * ch.batch_end);
-      const double* f = corner_force_.data();
-      for (std::size_t k = first; k < last; ++k, f += 3) {
-        const Index i = b.conn[k];
-        n.fix[i] += f[0];
-        n.fiy[i] += f[1];
-        n.fiz[i] += f[2];
-      }
-      if (!element::traits(b.type).rotations) continue;
-      const double* m = corner_moment_.data();
-      for (std::size_t k = first; k < last; ++k, m += 3) {
-        const Index i = b.conn[k];
-        n.mix[i] += m[0];
-        n.miy[i] += m[1];
-        n.miz[i] += m[2];
-      }
+      // The chunk's corners (3 values each, in connectivity order) added to their nodes.
+      auto scatter = [&](const std::vector<double>& corner, std::vector<double>& x,
+                         std::vector<double>& y, std::vector<double>& z) {
+        const double* f = corner.data();
+        for (std::size_t k = first; k < last; ++k, f += 3) {
+          const Index i = b.conn[k];
+          x[i] += f[0];
+          y[i] += f[1];
+          z[i] += f[2];
+        }
+      };
+      scatter(corner_force_, n.fix, n.fiy, n.fiz);
+      if (element::traits(b.type).rotations) scatter(corner_moment_, n.mix, n.miy, n.miz);
     }
   } else {
     // Element chunks on any thread, each writing its elements' corner forces; then each node

@@ -192,9 +192,7 @@ ContactSide surface_of_blocks(const Mesh& mesh, const std::vector<std::size_t>& 
       reference_coordinates(mesh, blk, e, x);
       const double area = element::shell_geometry(x, tri).area;
       auto dist = [&](int a, int c) {
-        return std::sqrt((x[a][0] - x[c][0]) * (x[a][0] - x[c][0]) +
-                         (x[a][1] - x[c][1]) * (x[a][1] - x[c][1]) +
-                         (x[a][2] - x[c][2]) * (x[a][2] - x[c][2]));
+        return norm(Vec3{x[a][0], x[a][1], x[a][2]} - Vec3{x[c][0], x[c][1], x[c][2]});
       };
       const double diagonal =
           tri ? std::max({dist(0, 1), dist(1, 2), dist(2, 0)}) : std::max(dist(0, 2), dist(1, 3));
@@ -248,12 +246,7 @@ void drop_symmetry_faces(ContactSide& side, const Mesh& mesh,
                    return fixed.count({i, d});
                  });
     if (on_plane) continue;
-    kept.segments.push_back(side.segments[k]);
-    kept.segment_stiffness.push_back(side.segment_stiffness[k]);
-    kept.segment_owner.push_back(side.segment_owner[k]);
-    kept.segment_id.push_back(side.segment_id[k]);
-    kept.segment_half.push_back(side.segment_half[k]);
-    kept.two_sided.push_back(side.two_sided[k]);
+    kept.add_segment(side, k);
   }
   kept.slaves = contact::surface_nodes(kept.segments);
   for (const auto n : kept.slaves) {
@@ -691,14 +684,7 @@ Setup build_setup(const model::Model& model) {
             throw InputError(it->second.pos, "N1",
                              "a segment of set " + std::to_string(id) +
                                  " is neither an exterior face of a solid nor a shell");
-          for (const std::size_t k : f->second) {
-            side.segments.push_back(ext.segments[k]);
-            side.segment_stiffness.push_back(ext.segment_stiffness[k]);
-            side.segment_owner.push_back(ext.segment_owner[k]);
-            side.segment_id.push_back(ext.segment_id[k]);
-            side.segment_half.push_back(ext.segment_half[k]);
-            side.two_sided.push_back(ext.two_sided[k]);
-          }
+          for (const std::size_t k : f->second) side.add_segment(ext, k);
         }
         side.slaves = contact::surface_nodes(side.segments);
         for (const auto nd : side.slaves) side.slave_half.push_back(shell_half[nd]);
@@ -775,17 +761,9 @@ Setup build_setup(const model::Model& model) {
       if (pd.is_set) parts = model.part_sets.at(pd.id).parts;
       // The parts' share of each node's mass.
       std::vector<double> share(mesh.num_nodes(), 0.0);
-      for (const auto& b : mesh.blocks) {
-        if (std::find(parts.begin(), parts.end(), b.part_id) == parts.end()) continue;
-        Mesh one;
-        one.node_id = mesh.node_id;
-        one.x0 = mesh.x0;
-        one.y0 = mesh.y0;
-        one.z0 = mesh.z0;
-        one.blocks.push_back(b);
-        const std::vector<double> m = lumped_masses(one);
-        for (std::size_t i = 0; i < m.size(); ++i) share[i] += m[i];
-      }
+      for (const auto& b : mesh.blocks)
+        if (std::find(parts.begin(), parts.end(), b.part_id) != parts.end())
+          add_block_masses(mesh, b, share, nullptr);
       for (std::size_t i = 0; i < share.size(); ++i)
         if (share[i] > 0.0 && total[i] > 0.0) {
           d.nodes.push_back(static_cast<Index>(i));
@@ -857,32 +835,35 @@ Setup build_setup(const model::Model& model) {
   return s;
 }
 
+void add_block_masses(const Mesh& mesh, const ElementBlock& b, std::vector<double>& m,
+                      std::vector<double>* inertia) {
+  const double rho = material::elastic_constants(b.law).rho;
+  const int npe = b.nodes_per_element();
+  for (std::size_t e = 0; e < b.size(); ++e) {
+    const auto nodes = b.nodes(e);
+    if (b.type == element::ElementType::Shell4) {
+      // rho A t / 4 at each corner, rho A t / 3 at each of a triangle's three; rotational
+      // inertia scaled so that the membrane modes keep the stable step.
+      const bool tri = nodes[2] == nodes[3];
+      const double area = reference_area(mesh, b, e);
+      const double share = rho * area * b.thickness[e] / (tri ? 3.0 : 4.0);
+      const double rot = element::shell_rotary_inertia(share, b.thickness[e], area);
+      for (int a = 0; a < (tri ? 3 : 4); ++a) {
+        m[nodes[a]] += share;
+        if (inertia) (*inertia)[nodes[a]] += rot;
+      }
+      continue;
+    }
+    // Row-sum lumping of the one-point hex: rho V / 8 at each node.
+    const double share = rho * reference_volume(mesh, b, e) / npe;
+    for (const Index n : nodes) m[n] += share;
+  }
+}
+
 std::vector<double> lumped_masses(const Mesh& mesh, std::vector<double>* inertia) {
   std::vector<double> m(mesh.num_nodes(), 0.0);
   if (inertia) inertia->assign(mesh.rotations ? mesh.num_nodes() : 0, 0.0);
-  for (const auto& b : mesh.blocks) {
-    const double rho = material::elastic_constants(b.law).rho;
-    const int npe = b.nodes_per_element();
-    for (std::size_t e = 0; e < b.size(); ++e) {
-      const auto nodes = b.nodes(e);
-      if (b.type == element::ElementType::Shell4) {
-        // rho A t / 4 at each corner, rho A t / 3 at each of a triangle's three; rotational
-        // inertia scaled so that the membrane modes keep the stable step.
-        const bool tri = nodes[2] == nodes[3];
-        const double area = reference_area(mesh, b, e);
-        const double share = rho * area * b.thickness[e] / (tri ? 3.0 : 4.0);
-        const double rot = element::shell_rotary_inertia(share, b.thickness[e], area);
-        for (int a = 0; a < (tri ? 3 : 4); ++a) {
-          m[nodes[a]] += share;
-          if (inertia) (*inertia)[nodes[a]] += rot;
-        }
-        continue;
-      }
-      // Row-sum lumping of the one-point hex: rho V / 8 at each node.
-      const double share = rho * reference_volume(mesh, b, e) / npe;
-      for (const Index n : nodes) m[n] += share;
-    }
-  }
+  for (const auto& b : mesh.blocks) add_block_masses(mesh, b, m, inertia);
   return m;
 }
 

@@ -58,6 +58,15 @@ struct ContactSide {
   /// and which segments are one face of a shell (the other is also in the list, reversed).
   std::vector<double> slave_half, segment_half;
   std::vector<char> two_sided;
+  /// Appends segment k of `from` with everything that belongs to it.
+  void add_segment(const ContactSide& from, std::size_t k) {
+    segments.push_back(from.segments[k]);
+    segment_stiffness.push_back(from.segment_stiffness[k]);
+    segment_owner.push_back(from.segment_owner[k]);
+    segment_id.push_back(from.segment_id[k]);
+    segment_half.push_back(from.segment_half[k]);
+    two_sided.push_back(from.two_sided[k]);
+  }
 };
 
 /// A contact interface: one side (nodes to surface, single surface) or two (surface to
@@ -126,5 +135,8 @@ Setup build_setup(const model::Model& model);
 /// Nodal lumped masses from the reference geometry, as each element type lumps them; with
 /// `inertia`, also the nodes' rotational inertia (when the mesh has rotations, else empty).
 std::vector<double> lumped_masses(const Mesh& mesh, std::vector<double>* inertia = nullptr);
+/// Adds block b's lumped masses (and, with `inertia`, its nodes' rotational inertia) to m.
+void add_block_masses(const Mesh& mesh, const ElementBlock& b, std::vector<double>& m,
+                      std::vector<double>* inertia);
 
 } // namespace crumple::solver
