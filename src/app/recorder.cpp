@@ -73,21 +73,10 @@ std::vector<std::string> element_variables() {
 /// e1, e2, e3.
 Sym6 shell_stress_global(const solver::State& st, const Mat3& axes, std::size_t bi, std::size_t e,
                          int p) {
-  Mat3 sl{};
-  for (int k = 0; k < 6; ++k) {
-    const double v = st.blocks[bi].stress.at(e, 6 * p + k);
-    sl[voigt_i[k]][voigt_j[k]] = v;
-    sl[voigt_j[k]][voigt_i[k]] = v;
-  }
-  Sym6 out;
-  for (int k = 0; k < 6; ++k) {
-    const int i = voigt_i[k], j = voigt_j[k];
-    double sum = 0.0;
-    for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < 3; ++c) sum += axes[a][i] * sl[a][c] * axes[c][j];
-    out[k] = sum;
-  }
-  return out;
+  Sym6 s;
+  for (int k = 0; k < 6; ++k) s[k] = st.blocks[bi].stress.at(e, 6 * p + k);
+  material::rotate(transpose(axes), s);
+  return s;
 }
 
 io::ExodusMesh exodus_mesh(const model::Model& m, const solver::Solver& s) {
@@ -296,9 +285,12 @@ void Recorder::write_frame(const solver::Solver& s) {
         if (!element::shell_frame(x, axes)) axes = {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
         const Sym6 bottom = shell_stress_global(st, axes, bi, e, 0);
         const Sym6 top = shell_stress_global(st, axes, bi, e, nip - 1);
-        const Sym6 lo = shell_stress_global(st, axes, bi, e, (nip - 1) / 2);
-        const Sym6 hi = shell_stress_global(st, axes, bi, e, nip / 2);
-        for (int k = 0; k < 6; ++k) sg[k] = 0.5 * (lo[k] + hi[k]);
+        // Mid-surface: the middle point, or the mean of the two middle ones (NIP even).
+        sg = shell_stress_global(st, axes, bi, e, (nip - 1) / 2);
+        if (nip % 2 == 0) {
+          const Sym6 hi = shell_stress_global(st, axes, bi, e, nip / 2);
+          for (int k = 0; k < 6; ++k) sg[k] = 0.5 * (sg[k] + hi[k]);
+        }
         double eps_bottom = 0.0, eps_top = 0.0;
         if (eps_p >= 0) {
           eps_bottom = bs.material.at(e, eps_p);

@@ -7,6 +7,18 @@
 
 namespace crumple::element {
 
+namespace {
+
+/// Longest side of a quadrilateral or (x[2] = x[3]) triangle.
+double longest_side(const Vec3 (&p)[4], bool triangle) {
+  const int sides = triangle ? 3 : 4;
+  double longest = 0.0;
+  for (int a = 0; a < sides; ++a) longest = std::max(longest, norm(p[(a + 1) % sides] - p[a]));
+  return longest;
+}
+
+} // namespace
+
 ShellGeometry shell_geometry(const double (*x)[3], bool triangle) {
   ShellGeometry g;
   g.triangle = triangle;
@@ -15,9 +27,7 @@ ShellGeometry shell_geometry(const double (*x)[3], bool triangle) {
                      {x[2][0], x[2][1], x[2][2]},
                      {x[3][0], x[3][1], x[3][2]}};
   g.area = 0.5 * norm(cross(p[2] - p[0], p[3] - p[1]));
-  const int sides = triangle ? 3 : 4;
-  for (int a = 0; a < sides; ++a)
-    g.max_side = std::max(g.max_side, norm(p[(a + 1) % sides] - p[a]));
+  g.max_side = longest_side(p, triangle);
   return g;
 }
 
@@ -275,10 +285,8 @@ ElementReduction forces(const Law& law, const ShellControls& sc, std::span<const
       }
       const double h = thick[l];
       const bool triangle = cn[2] == cn[3];
-      double xa[4][3];
-      for (int a = 0; a < 4; ++a)
-        for (int i = 0; i < 3; ++i) xa[a][i] = x[a][i];
-      const double dt_e = shell_stable_step(shell_geometry(xa, triangle), el);
+      // The frame's area is the projected area |r31 x r42| / 2 the stable step takes.
+      const double dt_e = shell_stable_step({f.area, longest_side(x, triangle), triangle}, el);
       if (dt_e < red.dt_min) {
         red.dt_min = dt_e;
         red.dt_element = static_cast<std::int64_t>(e);
