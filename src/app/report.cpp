@@ -189,6 +189,30 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
       fmt::print(out, "; no initial penetrations");
     fmt::print(out, "\n");
   }
+  for (const auto& t : s.setup().ties) {
+    using Tie = model::ContactInterface::Tie;
+    fmt::print(out, "Tied contact {:<9} {}{}: {} slave nodes tied", t.id,
+               t.kind == Tie::Offset              ? "penalty (offset kept)"
+               : t.kind == Tie::ConstrainedOffset ? "constraint (offset kept)"
+                                                  : "constraint (nodes moved onto the surface)",
+               t.rotations ? ", rotations tied" : "", t.nodes.size() + t.to_rigid);
+    if (t.to_rigid > 0) fmt::print(out, " ({} to a rigid body's surface: nodes of it)", t.to_rigid);
+    if (t.moved > 0) fmt::print(out, ", {} moved onto the surface", t.moved);
+    fmt::print(out, ", largest gap {:g}", t.largest_gap);
+    if (t.already_tied > 0) fmt::print(out, ", {} tied by an earlier tie", t.already_tied);
+    if (!t.untied.empty()) {
+      std::size_t worst = 0;
+      for (std::size_t k = 0; k < t.untied.size(); ++k)
+        if (t.untied_distance[k] > t.untied_distance[worst]) worst = k;
+      fmt::print(out,
+                 "; warning: {} of {} slave nodes are not tied (farther than {:g} from the "
+                 "surface or off it; e.g. node {}",
+                 t.untied.size(), t.candidates, t.tolerance, s.mesh().node_id[t.untied[worst]]);
+      if (t.untied_distance[worst] >= 0.0) fmt::print(out, " at {:g}", t.untied_distance[worst]);
+      fmt::print(out, ")");
+    }
+    fmt::print(out, "\n");
+  }
   if (!model.unsupported.empty()) {
     fmt::print(out, "\nUnsupported keywords ignored ({}):\n", model.unsupported.size());
     for (const auto& p : model.unsupported)

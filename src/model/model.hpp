@@ -319,6 +319,15 @@ struct ContactInterface {
   double sofscl = 0.1; ///< card A (0 -> 0.1)
   int isym = 0;        ///< card B: 1 leaves faces on symmetry planes out of part surfaces
   int ignore = 0;      ///< card C (or MPP card 1): 1, 2 keep initial penetrations; 0 default
+  /// *CONTACT_TIED_* and *CONTACT_SPOTWELD: the SURFA nodes are tied for the whole run to the
+  /// SURFB point they lie on at t = 0. Projected: constraint, the node moved onto the surface;
+  /// ConstrainedOffset: constraint, the gap kept; Offset: penalty spring, the gap kept.
+  enum class Tie { None, Projected, ConstrainedOffset, Offset };
+  Tie tie = Tie::None;
+  /// _SHELL_EDGE_TO_SURFACE and *CONTACT_SPOTWELD: the slave's rotations follow the surface's
+  /// too (where both carry rotations).
+  bool tie_rotations = false;
+  double tie_tolerance = 0; ///< |SST| or |MST| given negative; 0: the built-in rule
   SourcePos pos;
 };
 

@@ -72,6 +72,10 @@ Solver::Solver(const model::Model& model, RunOptions options)
     }
     state_.rigid_bodies.push_back(bs);
   }
+  setup_ties();
+  penalty_ties_ = std::any_of(setup_.ties.begin(), setup_.ties.end(), [](const TieSetup& t) {
+    return t.kind == model::ContactInterface::Tie::Offset && !t.nodes.empty();
+  });
 
   for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi) {
     const ElementBlock& b = mesh.blocks[bi];
@@ -291,6 +295,7 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
   auto& n = state_.nodes;
   // Free update v += h M^-1 f (and w += h I^-1 m on nodes with rotations).
   kick_free(n, h);
+  carry_tied_loads(h);
   // Mass-proportional damping (*DAMPING_GLOBAL), implicit over h: v / (1 + D h) on every
   // deformable node (rigid bodies below); the kinetic energy it takes is the damping energy.
   // *DAMPING_PART_MASS adds its parts' rates, weighted by their share of each node's mass.
@@ -317,12 +322,13 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
     double taken = 0.0;
     const bool rot = n.has_rotations();
     for (std::size_t i = 0; i < nn; ++i) {
-      if (rigid_node_[i] || n.mass[i] <= 0.0) continue;
+      // Tied slaves follow their masters, which carry their mass.
+      if (rigid_node_[i] || tied_slave_[i] || n.mass[i] <= 0.0) continue;
       for (int c = 0; c < (rot ? 6 : 3); ++c) {
         const double r = rate(i, c);
         if (r <= 0.0) continue;
         std::vector<double>& v = velocity_component(n, c);
-        const double m = inertia_component(n, c, i);
+        const double m = inertia_component(n, c, i) + tie_extra_inertia(i, c);
         const double before = v[i];
         v[i] = before / (1.0 + r * h);
         taken += 0.5 * m * (before * before - v[i] * v[i]);
@@ -336,15 +342,16 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
   double work = 0.0;
   // A component a condition sets takes no damping: undo it (and its energy).
   auto undamp = [&](Index i, int c) {
-    const double m = inertia_component(n, c, i);
-    if (!damped || m <= 0.0 || rigid_node_[i]) return;
+    const double m = inertia_component(n, c, i) + tie_extra_inertia(i, c);
+    if (!damped || m <= 0.0 || rigid_node_[i] || tied_slave_[i]) return;
     std::vector<double>& v = velocity_component(n, c);
     const double was = v[i];
     v[i] = was * (1.0 + rate(i, c) * h);
     state_.energy.damping -= 0.5 * m * (v[i] * v[i] - was * was);
   };
-  for (const DofMotion& bc : setup_.motions) {
-    if (t_target < bc.birth || t_target > bc.death) continue;
+  // A tied slave's own conditions act after it has followed its masters (below).
+  auto apply = [&](const DofMotion& bc) {
+    if (t_target < bc.birth || t_target > bc.death) return;
     const Index i = bc.node;
     if (bc.dof >= DofMotion::along_vector) {
       // DOF 4 (-4): the velocity along the unit vector d is prescribed; across it the node
@@ -353,7 +360,8 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
       const double m = n.mass[i];
       const Vec3 v_free{n.vx[i], n.vy[i], n.vz[i]};
       const Vec3 f{force_component(n, 0, i), force_component(n, 1, i), force_component(n, 2, i)};
-      const Vec3 v_before = m > 0.0 ? v_free - (h / m) * f : v_free;
+      const double m_all = m + tie_extra_inertia(i, 0);
+      const Vec3 v_before = m_all > 0.0 ? v_free - (h / m_all) * f : v_free;
       const Vec3 u{n.x[i] - setup_.mesh.x0[i], n.y[i] - setup_.mesh.y0[i],
                    n.z[i] - setup_.mesh.z0[i]};
       const double along = prescribed_velocity(
@@ -362,15 +370,15 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
       const Vec3 v_bc = bc.dof == DofMotion::only_along_vector
                             ? along * bc.dir
                             : v_free + (along - dot(v_free, bc.dir)) * bc.dir;
-      work += 0.5 * m * dot(v_bc - v_free, v_before + v_bc);
+      work += 0.5 * m_all * dot(v_bc - v_free, v_before + v_bc);
       n.vx[i] = v_bc[0];
       n.vy[i] = v_bc[1];
       n.vz[i] = v_bc[2];
-      continue;
+      return;
     }
     std::vector<double>& v = velocity_component(n, bc.dof);
     const double f = force_component(n, bc.dof, i);
-    const double m = inertia_component(n, bc.dof, i);
+    const double m = inertia_component(n, bc.dof, i) + tie_extra_inertia(i, bc.dof);
     undamp(i, bc.dof);
     const double v_free = v[i];
     const double v_before = m > 0.0 ? v_free - h * f / m : v_free;
@@ -384,11 +392,16 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
     }
     work += 0.5 * m * (v_bc - v_free) * (v_before + v_bc);
     v[i] = v_bc;
-  }
+  };
+  for (const DofMotion& bc : setup_.motions)
+    if (!tied_slave_[bc.node]) apply(bc);
   for (std::size_t b = 0; b < rigid_.size(); ++b)
     work += rigid_[b].kick(state_.rigid_bodies[b], n, h, t_target, state_.time,
                            to_full_step ? state_.dt_prev : state_.dt, to_full_step, damp,
                            d_t > 0.0 ? &state_.energy.damping : nullptr);
+  move_tied_slaves();
+  for (const DofMotion& bc : setup_.motions)
+    if (tied_slave_[bc.node]) apply(bc);
   return work;
 }
 
@@ -627,7 +640,7 @@ constexpr std::size_t kMinParallelChunks = 8;
 void Solver::compute_contact_forces() {
   auto& n = state_.nodes;
   auto& en = state_.energy;
-  if (walls_.empty() && contacts_.empty()) return; // f_contact stays zero
+  if (walls_.empty() && contacts_.empty() && !penalty_ties_) return; // f_contact stays zero
   std::fill(n.fcx.begin(), n.fcx.end(), 0.0);
   std::fill(n.fcy.begin(), n.fcy.end(), 0.0);
   std::fill(n.fcz.begin(), n.fcz.end(), 0.0);
@@ -674,6 +687,7 @@ void Solver::compute_contact_forces() {
     }
     state_.contact_forces[c] = force;
   }
+  if (penalty_ties_) en.contact += apply_penalty_ties();
 }
 
 std::vector<Solver::Wall> Solver::walls() const {

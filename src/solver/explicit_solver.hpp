@@ -148,6 +148,17 @@ private:
   /// Velocity kick over h; returns the work of the velocity boundary conditions.
   double kick(double h, double t_target, bool to_full_step);
   void check_finite() const;
+  /// Tied contacts (tied_contact.cpp): the constraint ties' extra master masses; the slaves'
+  /// loads carried by their masters over a kick of h; the slaves' velocities from their
+  /// masters'; the penalty ties' spring forces (added to the contact forces), returning their
+  /// stored energy.
+  void setup_ties();
+  void carry_tied_loads(double h);
+  void move_tied_slaves();
+  double apply_penalty_ties();
+  bool tie_rotates(const TieSetup& t, const contact::TiedNode& tn) const;
+  /// The mass (c < 3) or rotational inertia a master node carries for its tied slaves.
+  double tie_extra_inertia(std::size_t i, int c) const;
   void time_phase(Phase p, const std::function<void()>& fn);
   void exclude_own_elements(contact::NodeToSurface& nts, const ContactSide& side) const;
 
@@ -164,6 +175,11 @@ private:
   std::vector<Interface> contacts_;
   std::vector<RigidBody> rigid_; ///< the rigid bodies' definitions
   std::vector<char> rigid_node_; ///< nodes that move with a rigid body
+  std::vector<char> tied_slave_; ///< slave nodes of constraint ties (they follow their masters)
+  std::vector<double> tie_mass_, tie_inertia_; ///< carried for tied slaves (empty: no ties)
+  std::vector<Index> tie_masters_;             ///< master nodes of constraint ties, ascending
+  std::vector<double> tie_load_;               ///< 6 per node: the slaves' loads, scratch
+  bool penalty_ties_ = false;
   /// Work units of the element pass: runs of batches of one block, of a fixed size, run on any
   /// thread. Each element writes its corner forces; each node then sums its corners in the
   /// canonical order of `corners_` (on one thread: chunk by chunk, as they are made, which is

@@ -1,5 +1,6 @@
 #include "solver/setup.hpp"
 
+#include "contact/tied.hpp"
 #include "element/element_type.hpp"
 #include "element/hex8.hpp"
 #include "element/shell_forces.hpp"
@@ -299,6 +300,137 @@ bool oriented_alike(const std::array<std::int32_t, 4>& a, const std::array<std::
 Vec3 direction_of(const model::Model& model, const model::PrescribedMotion& pm) {
   const model::Vector& v = model.vectors.at(pm.vid); // checked by validate_model
   return unit(Vec3{v.head[0] - v.tail[0], v.head[1] - v.tail[1], v.head[2] - v.tail[2]});
+}
+
+/// The tied nodes of one *CONTACT_TIED_* (or *CONTACT_SPOTWELD): the SURFA nodes `a`
+/// against the SURFB segments `b`. A slave node is tied within |SST| of a segment when SST or
+/// MST is negative, else within the larger of 0.6 times the sum of the slave's and the
+/// segment's shell thicknesses and 5 % of the segment's shorter diagonal. Constraint ties to a
+/// rigid body's surface make the slave a node of that body; other constraint ties cannot hold
+/// rigid nodes. Projected ties move their slaves onto the surface (mesh.x0).
+TieSetup build_tie(const model::ContactInterface& ci, const ContactSide& a, const ContactSide& b,
+                   Mesh& mesh, const std::vector<int>& rigid_of,
+                   const std::vector<double>& shell_half, std::vector<char>& tied_slaves,
+                   std::vector<RigidBody>& bodies) {
+  using Tie = model::ContactInterface::Tie;
+  TieSetup t;
+  t.id = ci.id;
+  t.kind = ci.tie;
+  t.rotations = ci.tie_rotations && mesh.rotations;
+  const bool constraint = ci.tie != Tie::Offset;
+  auto point = [&](Index i) { return Vec3{mesh.x0[i], mesh.y0[i], mesh.z0[i]}; };
+  std::vector<double> segment_thickness(b.segments.size(), 0.0), diagonal(b.segments.size());
+  for (std::size_t m = 0; m < b.segments.size(); ++m) {
+    const ElementBlock& blk = mesh.blocks[b.segment_owner[m] >> 32];
+    if (blk.type == element::ElementType::Shell4)
+      segment_thickness[m] = blk.thickness[b.segment_owner[m] & 0xffffffff];
+    const auto& n = b.segments[m].n;
+    diagonal[m] =
+        std::min(norm(point(n[2]) - point(n[0])),
+                 n[2] == n[3] ? norm(point(n[1]) - point(n[0])) : norm(point(n[3]) - point(n[1])));
+  }
+  std::vector<Index> slaves;
+  for (const Index i : a.slaves) {
+    if (tied_slaves[i]) {
+      ++t.already_tied;
+      continue;
+    }
+    slaves.push_back(i);
+  }
+  auto tolerance = [&](Index slave, std::size_t m) {
+    if (ci.tie_tolerance > 0.0) return ci.tie_tolerance;
+    return std::max(0.6 * (2.0 * shell_half[slave] + segment_thickness[m]), 0.05 * diagonal[m]);
+  };
+  // The search grid needs the largest tolerance of any pair.
+  double max_tol = ci.tie_tolerance;
+  if (max_tol <= 0.0) {
+    double thick = 0.0, diag = 0.0, slave_thick = 0.0;
+    for (std::size_t m = 0; m < b.segments.size(); ++m) {
+      thick = std::max(thick, segment_thickness[m]);
+      diag = std::max(diag, diagonal[m]);
+    }
+    for (const Index i : slaves) slave_thick = std::max(slave_thick, 2.0 * shell_half[i]);
+    max_tol = std::max(0.6 * (slave_thick + thick), 0.05 * diag);
+  }
+  t.tolerance = max_tol;
+  const contact::TieSearch found = contact::find_ties(
+      slaves, b.segments, mesh.x0, mesh.y0, mesh.z0,
+      [&](std::size_t k, std::size_t m) { return tolerance(slaves[k], m); }, max_tol);
+  t.untied = found.untied;
+  t.untied_distance = found.untied_distance;
+  t.candidates = found.tied.size() + found.untied.size();
+  for (const contact::TiedNode& tn : found.tied) {
+    const Index sl = tn.slave;
+    const std::string node = "node " + std::to_string(mesh.node_id[sl]);
+    const int body = rigid_of[tn.master[0]];
+    bool one_body = body >= 0;
+    for (const auto m : tn.master) one_body = one_body && rigid_of[m] == body;
+    bool any_rigid = false;
+    for (const auto m : tn.master) any_rigid = any_rigid || rigid_of[m] >= 0;
+    if (constraint) {
+      if (rigid_of[sl] >= 0) {
+        if (one_body && rigid_of[sl] == body) continue; // both on one body: nothing to tie
+        throw InputError(ci.pos, "SSID",
+                         node + " of the slave side is on a rigid body: a constraint tie "
+                                "cannot move a rigid body's node (use the _OFFSET form, or "
+                                "*CONSTRAINED_RIGID_BODIES)");
+      }
+      if (one_body) {
+        // Tied to a rigid surface: the node moves with the body.
+        bodies[body].nodes.push_back(sl);
+        tied_slaves[sl] = 1;
+        ++t.to_rigid;
+        continue;
+      }
+      if (any_rigid)
+        throw InputError(ci.pos, "MSID",
+                         node + " is tied to a segment with nodes on a rigid body and off it; a "
+                                "constraint tie cannot move a rigid body's node (use the _OFFSET "
+                                "form)");
+    }
+    tied_slaves[sl] = 1;
+    t.largest_gap = std::max(t.largest_gap, std::abs(tn.gap));
+    if (ci.tie == Tie::Projected && tn.gap != 0.0) {
+      Vec3 p{};
+      for (int c = 0; c < 4; ++c) p = p + tn.weight[c] * point(tn.master[c]);
+      mesh.x0[sl] = p[0];
+      mesh.y0[sl] = p[1];
+      mesh.z0[sl] = p[2];
+      ++t.moved;
+    }
+    t.nodes.push_back(tn);
+    if (!constraint) t.stiffness.push_back(b.segment_stiffness[tn.segment]);
+  }
+  for (auto& body : bodies) {
+    std::sort(body.nodes.begin(), body.nodes.end());
+    body.nodes.erase(std::unique(body.nodes.begin(), body.nodes.end()), body.nodes.end());
+  }
+  return t;
+}
+
+/// Constraint ties solve slave after master in one pass: a slave node of one cannot be a
+/// master node of another.
+void check_tie_chains(const std::vector<TieSetup>& ties, const Mesh& mesh,
+                      const model::Model& model) {
+  std::vector<model::Id> slave_of(mesh.num_nodes(), 0);
+  for (const auto& t : ties)
+    if (t.kind != model::ContactInterface::Tie::Offset)
+      for (const auto& tn : t.nodes) slave_of[tn.slave] = t.id;
+  for (const auto& t : ties) {
+    if (t.kind == model::ContactInterface::Tie::Offset) continue;
+    for (const auto& tn : t.nodes)
+      for (const auto m : tn.master)
+        if (slave_of[m] != 0) {
+          const auto& ci = *std::find_if(model.contacts.begin(), model.contacts.end(),
+                                         [&](const auto& c) { return c.id == t.id; });
+          throw InputError(ci.pos, "MSID",
+                           "node " + std::to_string(mesh.node_id[m]) +
+                               " is a master node of tied contact " + std::to_string(t.id) +
+                               " and a slave node of tied contact " + std::to_string(slave_of[m]) +
+                               ": chains of constraint ties are not supported (tie both "
+                               "surfaces to the same master, or use the _OFFSET form)");
+        }
+  }
 }
 
 } // namespace
@@ -776,6 +908,11 @@ Setup build_setup(const model::Model& model) {
           if (!b.rigid) deformable_half[nd] = std::max(deformable_half[nd], 0.5 * b.thickness[e]);
         }
   const int shlthk = model.control_contact.shlthk;
+  // Ties: the rigid body of each node (-1: none) and the slave nodes tied so far.
+  std::vector<int> rigid_of(mesh.num_nodes(), -1);
+  for (std::size_t r = 0; r < s.rigid_bodies.size(); ++r)
+    for (const Index i : s.rigid_bodies[r].nodes) rigid_of[i] = static_cast<int>(r);
+  std::vector<char> tied_slaves(mesh.num_nodes(), 0);
   for (const auto& ci : model.contacts) {
     using Kind = model::ContactInterface::Kind;
     auto blocks_of = [&](model::Id id, int type, const char* field) {
@@ -890,7 +1027,7 @@ Setup build_setup(const model::Model& model) {
     // what LS-DYNA's reorientation of part segments towards the other surface (ORIEN) amounts
     // to for a node coming from that surface's side.
     auto shell_thickness_rule = [&](ContactSide& side) {
-      if (ci.automatic) return;
+      if (ci.automatic || ci.tie != model::ContactInterface::Tie::None) return;
       for (std::size_t k = 0; k < side.segments.size(); ++k) {
         const ElementBlock& b = mesh.blocks[side.segment_owner[k] >> 32];
         if (shlthk == 0 || (shlthk == 1 && b.rigid)) side.segment_half[k] = 0.0;
@@ -909,6 +1046,12 @@ Setup build_setup(const model::Model& model) {
                          master.segment_owner, master.segment_id, slaves.slave_half,
                          master.segment_half,  master.two_sided,  master.segment_partner};
     };
+    if (ci.tie != model::ContactInterface::Tie::None) {
+      const ContactSide b = surface(ci.msid, ci.mstyp, ci.sfm, "MSID");
+      s.ties.push_back(
+          build_tie(ci, a, b, mesh, rigid_of, shell_half, tied_slaves, s.rigid_bodies));
+      continue;
+    }
     if (ci.kind == Kind::SingleSurface) {
       cs.sides.push_back(std::move(a));
     } else {
@@ -934,6 +1077,8 @@ Setup build_setup(const model::Model& model) {
     cs.search_margin = count ? 0.5 * size / count : 1.0;
     s.contacts.push_back(std::move(cs));
   }
+
+  check_tie_chains(s.ties, mesh, model);
 
   if (model.damping.given) {
     s.damping.curve = curve_of(s.curves, model.damping.lcid, model.damping.pos, "LCID");

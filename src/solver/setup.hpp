@@ -2,6 +2,7 @@
 /// Turns the deck's model into the runtime mesh, boundary conditions, loads and walls.
 #include "contact/node_to_surface.hpp"
 #include "contact/rigid_wall.hpp"
+#include "contact/tied.hpp"
 #include "model/model.hpp"
 #include "solver/mesh.hpp"
 #include "solver/rigid_body.hpp"
@@ -99,6 +100,25 @@ struct ContactSetup {
   double search_margin = 0;
 };
 
+/// A tied contact (*CONTACT_TIED_*, *CONTACT_SPOTWELD): its slave nodes and the master points
+/// they follow. Constraint ties move each slave with its point (the slave's force and mass are
+/// carried by the segment's nodes); penalty ties (_OFFSET) pull it there with a spring.
+struct TieSetup {
+  model::Id id = 0;
+  model::ContactInterface::Tie kind{};
+  bool rotations = false; ///< the slaves' rotations follow the segments' (shell edge, spotweld)
+  std::vector<contact::TiedNode> nodes;
+  std::vector<double> stiffness; ///< penalty ties: spring stiffness of each tied node
+  std::size_t candidates = 0;    ///< slave nodes looked at (those on the master surface left out)
+  std::size_t moved = 0;         ///< Projected: nodes moved onto the surface (gap > 0)
+  double largest_gap = 0;        ///< the largest |gap| of a tied node
+  std::size_t to_rigid = 0;      ///< tied to a rigid body's surface: made nodes of that body
+  std::size_t already_tied = 0;  ///< slave nodes of an earlier tie, left to it
+  std::vector<std::int32_t> untied; ///< slave nodes farther than the tolerance, left free
+  std::vector<double> untied_distance;
+  double tolerance = 0; ///< the tolerance given (|SST|), or the largest of the built-in rule
+};
+
 /// The problem: everything the solver needs from the deck, built once and never changed by a
 /// run (the model it came from may be gone). Not copyable: motions and loads point into its
 /// curves.
@@ -121,6 +141,7 @@ struct Setup {
   std::vector<PressureFace> pressure_faces;
   std::vector<WallSetup> walls;
   std::vector<ContactSetup> contacts;
+  std::vector<TieSetup> ties;
   std::vector<RigidBody> rigid_bodies; ///< mass and motion set by the solver from the nodes
   /// *ELEMENT_MASS: (node, mass) added to the node's lumped mass.
   std::vector<std::pair<Index, double>> point_masses;

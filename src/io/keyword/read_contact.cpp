@@ -3,12 +3,14 @@
 /// (sets, parts) are checked later, in validate_model.
 #include "io/keyword/handlers.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace crumple::io::keyword {
 namespace {
 
 using Kind = model::ContactInterface::Kind;
+using Tie = model::ContactInterface::Tie;
 
 /// SSTYP / MSTYP: 0 segment set, 1 shell element set, 2 part set, 3 part, 5 all parts; 4 node
 /// set for side A of NODES_TO_SURFACE only.
@@ -86,9 +88,29 @@ void read_contact_automatic(ReadContext& ctx, const Block& block) {
 
   model::ContactInterface ci;
   ci.eroding = block.base.starts_with("*CONTACT_ERODING_");
+  const bool spotweld = block.base == "*CONTACT_SPOTWELD";
+  if (block.base.starts_with("*CONTACT_TIED_") || spotweld) {
+    if (block.has_option("BEAM"))
+      throw InputError(block.pos, "",
+                       "unsupported keyword " + block.name + " (penalty tie with moments)");
+    const bool offset = block.has_option("OFFSET");
+    const bool constrained = block.has_option("CONSTRAINED");
+    if (constrained && !offset)
+      throw InputError(block.pos, "",
+                       "unsupported keyword " + block.name + " (_CONSTRAINED without _OFFSET)");
+    // *CONTACT_SPOTWELD: weld nodes keep their place off the shells, rotations tied.
+    ci.tie = spotweld      ? Tie::ConstrainedOffset
+             : constrained ? Tie::ConstrainedOffset
+             : offset      ? Tie::Offset
+                           : Tie::Projected;
+    ci.tie_rotations = spotweld || block.base == "*CONTACT_TIED_SHELL_EDGE_TO_SURFACE";
+  }
+  const bool tied = ci.tie != Tie::None;
   // Eroding contacts are automatic ones (both faces of shells, thickness always taken).
   ci.automatic = block.base.starts_with("*CONTACT_AUTOMATIC_") || ci.eroding;
-  ci.kind = block.base.ends_with("_NODES_TO_SURFACE")     ? Kind::NodesToSurface
+  ci.kind = block.base.ends_with("_NODES_TO_SURFACE") || spotweld ||
+                    block.base.ends_with("_SHELL_EDGE_TO_SURFACE")
+                ? Kind::NodesToSurface
             : block.base.ends_with("_SURFACE_TO_SURFACE") ? Kind::SurfaceToSurface
                                                           : Kind::SingleSurface;
   const bool single = ci.kind == Kind::SingleSurface;
@@ -154,13 +176,25 @@ void read_contact_automatic(ReadContext& ctx, const Block& block) {
     if (ci.dt <= ci.bt)
       throw c2->error("DT", "death time " + format_value(ci.dt) + " is not after the birth time " +
                                 format_value(ci.bt));
+    // Tied contacts: friction and damping have no meaning and are ignored, as in LS-DYNA; a
+    // tie that starts or ends during the run is not supported.
+    if (tied && ci.bt != 0) throw c2->unsupported("BT", c2->text("BT") + " (birth of a tie)");
+    if (tied && ci.dt < 1e20) throw c2->unsupported("DT", c2->text("DT") + " (death of a tie)");
   }
 
   if (const std::optional<Card> c3 = cards.next_optional(card3)) {
     ci.sfs = scale(*c3, "SFS", 1.0);
     ci.sfm = scale(*c3, "SFM", 1.0);
-    ci.sst = non_negative(*c3, "SST");
-    ci.mst = non_negative(*c3, "MST");
+    if (tied) {
+      // Ties: a negative SST or MST is the distance within which a slave node is tied.
+      for (const char* f : {"SST", "MST"})
+        if (c3->real(f) < 0) ci.tie_tolerance = std::max(ci.tie_tolerance, -c3->real(f));
+      ci.sst = std::max(0.0, c3->real("SST"));
+      ci.mst = std::max(0.0, c3->real("MST"));
+    } else {
+      ci.sst = non_negative(*c3, "SST");
+      ci.mst = non_negative(*c3, "MST");
+    }
     ci.sfst = scale(*c3, "SFST", 1.0);
     ci.sfmt = scale(*c3, "SFMT", 1.0);
     ci.fsf = scale(*c3, "FSF", 1.0);
