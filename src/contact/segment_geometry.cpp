@@ -53,9 +53,12 @@ Projection project_on_segment(const SegmentPoints& p, const Vec3& x, double xi0,
       break;
     }
   }
+  // A triangle (p[3] == p[2]) is flat: its normal is the plane's. Its collapsed bilinear map has
+  // no tangent along xi at the collapsed corner, where the cross product would be noise.
   Vec3 n = cross(a + eta * d, b + xi * d);
   const double nn = norm(n);
-  if (nn > 0.0)
+  const bool triangle = p[2][0] == p[3][0] && p[2][1] == p[3][1] && p[2][2] == p[3][2];
+  if (nn > 0.0 && !triangle)
     n = (1.0 / nn) * n;
   else
     n = segment_normal(p);

@@ -30,6 +30,8 @@ struct HourglassControl {
 struct SolidControls {
   HourglassControl hourglass;
   double q1 = 1.5, q2 = 0.06; ///< bulk viscosity (quadratic, linear)
+  /// Some hexahedron of the block has repeated nodes (each element is then looked at).
+  bool degenerate = false;
 };
 
 /// Rule of the integration points through a shell's thickness (*CONTROL_SHELL INTGRD).

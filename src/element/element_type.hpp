@@ -15,6 +15,7 @@ namespace crumple::element {
 enum class ElementType {
   Hex8,   ///< one-point hexahedron (solid ELFORM 1)
   Shell4, ///< Belytschko-Lin-Tsay quadrilateral shell, triangles as N3 = N4 (shell ELFORM 2)
+  Tet4,   ///< constant-strain four-node tetrahedron (solid ELFORM 10)
 };
 
 struct ElementTraits {
@@ -31,12 +32,19 @@ constexpr ElementTraits traits(ElementType t) {
     return {"hex8 one-point", 8, 1, false, "HEX8"};
   case ElementType::Shell4: // points: one in the plane, NIP through the thickness (per block)
     return {"Belytschko-Tsay shell", 4, 1, true, "SHELL4"};
+  case ElementType::Tet4:
+    return {"tet4 one-point", 4, 1, false, "TETRA4"};
   }
   return {};
 }
 
 /// The one face of a shell: its mid-surface, N1-N2-N3-N4 (normal by the right-hand rule).
 inline constexpr std::array<std::array<int, 4>, 1> shell4_faces = {{{0, 1, 2, 3}}};
+
+/// The four faces of a tetrahedron, outward (N1-N2-N3 counter-clockwise seen from N4), as
+/// triangles N1 N2 N3 N3.
+inline constexpr std::array<std::array<int, 4>, 4> tet4_faces = {
+    {{0, 2, 1, 1}, {0, 1, 3, 3}, {1, 2, 3, 3}, {2, 0, 3, 3}}};
 
 /// The faces an element of type t can put on a contact surface, outward normals; a face's
 /// position in this list is its number in the face's stable id.
@@ -46,6 +54,8 @@ inline std::span<const std::array<int, 4>> contact_faces(ElementType t) {
     return hex8_faces;
   case ElementType::Shell4:
     return shell4_faces;
+  case ElementType::Tet4:
+    return tet4_faces;
   }
   return {};
 }
@@ -53,7 +63,7 @@ inline std::span<const std::array<int, 4>> contact_faces(ElementType t) {
 /// Whether a face of type t is one-sided (a solid's outer face) or two-sided (a shell's
 /// mid-surface, contacted from either side with its thickness).
 constexpr bool one_sided_faces(ElementType t) {
-  return t == ElementType::Hex8;
+  return t != ElementType::Shell4;
 }
 
 /// A face's stable id: its element type, the deck's element id and the face's number in

@@ -1,6 +1,7 @@
 #include "element/hex8_forces.hpp"
 
 #include "element/hex8.hpp"
+#include "element/solid_update.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -95,7 +96,15 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
       double xm[8][3], bm[8][3];
       for (int a = 0; a < 8; ++a)
         for (int i = 0; i < 3; ++i) xm[a][i] = x[a][i] - 0.5 * dt * v[a][i];
-      k.vol_mid[l] = hex8_center_gradient(xm, bm);
+      // A degenerate hexahedron (a wedge or tetrahedron written with repeated nodes) is far
+      // from its centre-point parallelepiped: its strain rate then comes from the volume
+      // derivatives at the mid-step, the force's own gradient, so that the internal power is
+      // the force's (the centre-point gradient would lose energy: 12 % on a bar of such
+      // tetrahedra).
+      bool degenerate = false;
+      for (int a = 1; a < 8 && controls.degenerate && !degenerate; ++a)
+        for (int c = 0; c < a; ++c) degenerate = degenerate || cn[a] == cn[c];
+      k.vol_mid[l] = degenerate ? hex8_volume_derivatives(xm, bm) : hex8_center_gradient(xm, bm);
       k.vol[l] = hex8_volume_derivatives(x, k.b[l]);
       k.ok[l] = k.vol[l] > 0.0 && k.vol_mid[l] > 0.0 && std::isfinite(k.vol[l]);
       if (!k.ok[l]) {
@@ -108,7 +117,7 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
         continue;
       }
       double lg[3][3];
-      hex8_velocity_gradient(v, bm, 1.0, lg);
+      hex8_velocity_gradient(v, bm, degenerate ? 1.0 / k.vol_mid[l] : 1.0, lg);
       k.d[0][l] = lg[0][0];
       k.d[1][l] = lg[1][1];
       k.d[2][l] = lg[2][2];
@@ -123,63 +132,9 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
     // Objective stress update: sigma_rot = R sigma^n R^T (and the law's tensor variables), then
     // the law's batched update to sigma^{n+1}; dE = V dt sigma^{n+1/2} : D.
     double* stress = st.stress.batch(bt);
-    double* state = nsv > 0 ? st.material.batch(bt) : nullptr;
-    if (dt > 0.0) {
-      double s_n[6][kLanes], s_new[6][kLanes];
-      double sv_n[kMaxStateVariables * kLanes];
-      for (int q = 0; q < 6; ++q)
-        for (int l = 0; l < kLanes; ++l) s_n[q][l] = stress[q * kLanes + l];
-      for (int q = 0; q < nsv * kLanes; ++q) sv_n[q] = state[q];
-      for (int l = 0; l < lanes; ++l) {
-        if (!k.ok[l]) continue;
-        const Mat3 rot = material::hughes_winget_rotation({k.w[0][l], k.w[1][l], k.w[2][l]}, dt);
-        Sym6 s;
-        for (int q = 0; q < 6; ++q) s[q] = s_n[q][l];
-        material::rotate(rot, s);
-        for (int q = 0; q < 6; ++q) s_n[q][l] = s[q];
-        for (int j = 0; j < nsv; ++j) {
-          if (!vars[j].tensor) continue;
-          for (int q = 0; q < 6; ++q) s[q] = sv_n[(j + q) * kLanes + l];
-          material::rotate(rot, s);
-          for (int q = 0; q < 6; ++q) sv_n[(j + q) * kLanes + l] = s[q];
-          j += 5;
-        }
-      }
-      material::PointBatch pb;
-      pb.count = lanes;
-      pb.dt = dt;
-      pb.d = k.d;
-      pb.stress_n = s_n;
-      pb.stress = s_new;
-      pb.state_n = sv_n;
-      pb.state = state;
-      law.update(pb);
-      for (int l = 0; l < lanes; ++l) {
-        if (!k.ok[l]) continue;
-        Sym6 mid, d;
-        for (int q = 0; q < 6; ++q) {
-          mid[q] = 0.5 * (s_n[q][l] + s_new[q][l]);
-          d[q] = k.d[q][l];
-        }
-        red.d_internal += k.vol_mid[l] * dt * ddot(mid, d);
-        for (int q = 0; q < 6; ++q) stress[q * kLanes + l] = s_new[q][l];
-        if (failed) {
-          Sym6 sn;
-          for (int q = 0; q < 6; ++q) sn[q] = s_n[q][l];
-          k.unapplied[l] = k.vol_mid[l] * dt * (ddot(mid, d) - 0.5 * ddot(sn, d));
-        }
-      }
-      // Failure at the point's effective plastic strain: the element is deleted now, before its
-      // force at t^{n+1} acts; the nodes received only its force at t^n over the first half step.
-      if (failed && fail > 0.0 && plastic >= 0)
-        for (int l = 0; l < lanes; ++l)
-          if (k.ok[l] && state[plastic * kLanes + l] >= fail) {
-            failed[l] = 1.0;
-            ++red.failed;
-            k.ok[l] = false;
-            red.d_internal -= k.unapplied[l];
-          }
-    }
+    if (dt > 0.0)
+      update_solid_points(law, lanes, dt, {k.d, k.w, k.vol_mid, k.ok, k.unapplied}, st, bt, failed,
+                          fail, plastic, red);
 
     for (int l = 0; l < lanes; ++l) {
       const std::size_t e = e0 + l;

@@ -54,7 +54,7 @@ struct Part {
 
 struct SectionSolid {
   Id id = 0;
-  int elform = 1;
+  int elform = 1; ///< 1 one-point hexahedron (degenerate ones too), 10 one-point tetrahedron
   SourcePos pos;
 };
 
@@ -71,6 +71,12 @@ struct SectionShell {
 };
 
 /// *CONTROL_SHELL: the fields that change the shell elements.
+/// *CONTROL_SOLID: ESORT 1 makes the tetrahedra of ELFORM 1 parts ELFORM 10.
+struct ControlSolid {
+  int esort = 0;
+  SourcePos pos;
+};
+
 struct ControlShell {
   double wrpang = 20; ///< warping angle (degrees) above which check warns
   int esort = 0, irnxx = -1, istupd = 0, theory = 2, bwc = 2, miter = 1, proj = 0;
@@ -417,6 +423,7 @@ struct Model {
   std::map<Id, SectionSolid> sections; ///< *SECTION_SOLID
   std::map<Id, SectionShell> shell_sections;
   ControlShell control_shell;
+  ControlSolid control_solid;
   std::map<Id, Material> materials;
   std::map<Id, Hourglass> hourglass; ///< *HOURGLASS cards by HGID
   Hourglass control_hourglass;       ///< *CONTROL_HOURGLASS (id 0)

@@ -2,6 +2,7 @@
 
 #include "element/hex8_forces.hpp"
 #include "element/shell_forces.hpp"
+#include "element/tet4_forces.hpp"
 #include "solver/prescribed_motion.hpp"
 
 #include <algorithm>
@@ -480,6 +481,11 @@ void Solver::compute_element_forces() {
     case element::ElementType::Hex8:
       partial[c] =
           element::hex8_forces(b.law, b.controls, b.conn, b.size(), fields, dt, ch.batch_begin,
+                               ch.batch_end, state_.blocks[ch.block], corner);
+      break;
+    case element::ElementType::Tet4:
+      partial[c] =
+          element::tet4_forces(b.law, b.controls, b.conn, b.size(), fields, dt, ch.batch_begin,
                                ch.batch_end, state_.blocks[ch.block], corner);
       break;
     case element::ElementType::Shell4:

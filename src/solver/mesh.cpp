@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "element/hex8.hpp"
 #include "element/shell_forces.hpp"
+#include "element/tet4.hpp"
 
 #include <limits>
 
@@ -17,6 +18,11 @@ double reference_volume(const Mesh& mesh, const ElementBlock& b, std::size_t e) 
   }
   case element::ElementType::Shell4:
     return reference_area(mesh, b, e) * b.thickness[e];
+  case element::ElementType::Tet4: {
+    double x[4][3];
+    reference_coordinates(mesh, b, e, x);
+    return element::tet4_volume(x);
+  }
   }
   return 0.0;
 }

@@ -4,6 +4,7 @@
 #include "element/element_type.hpp"
 #include "element/hex8.hpp"
 #include "element/shell_forces.hpp"
+#include "element/tet4.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -102,20 +103,45 @@ std::string number(double v) {
   return o.str();
 }
 
-/// The last element of block b must be one its type can integrate: distinct nodes (wedges and
-/// tets written as hexes with repeated nodes are not supported yet) and a positive Jacobian at
-/// every 2x2x2 Gauss point in the reference configuration.
+/// Distinct node ids of a solid's eight.
+int distinct_nodes(const std::array<model::Id, 8>& n) {
+  int count = 0;
+  for (int i = 0; i < 8; ++i)
+    if (std::find(n.begin(), n.begin() + i, n[i]) == n.begin() + i) ++count;
+  return count;
+}
+
+/// A tetrahedron as LS-DYNA writes one: N1 N2 N3 N4 N4 N4 N4 N4, four distinct nodes.
+bool is_tetrahedron(const std::array<model::Id, 8>& n) {
+  for (int i = 4; i < 8; ++i)
+    if (n[i] != n[3]) return false;
+  return distinct_nodes(n) == 4;
+}
+
+/// The last element of block b must be one its type can integrate. A hexahedron: at least four
+/// distinct nodes (wedges and tetrahedra written with repeated nodes are degenerate hexahedra,
+/// as in LS-DYNA with ESORT 0) and a positive Jacobian at every 2x2x2 Gauss point in the
+/// reference configuration. A tetrahedron: a positive volume.
 void check_geometry(const Mesh& mesh, const ElementBlock& b, std::size_t e, const SourcePos& pos) {
   const auto nodes = b.nodes(e);
   const std::string eid = std::to_string(b.element_id[e]);
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (nodes[i] == nodes[j])
-        throw InputError(pos, "N" + std::to_string(i + 1) + " of *ELEMENT_SOLID",
-                         "degenerate element " + eid + ": node " +
-                             std::to_string(mesh.node_id[nodes[i]]) + " appears as N" +
-                             std::to_string(j + 1) + " and N" + std::to_string(i + 1) +
-                             " (only 8-node hexahedra are supported)");
+  if (b.type == element::ElementType::Tet4) {
+    double x[4][3];
+    reference_coordinates(mesh, b, e, x);
+    const double v = element::tet4_volume(x);
+    if (!(v > 0))
+      throw InputError(pos, "N1-N4 of *ELEMENT_SOLID",
+                       "inverted or degenerate tetrahedron " + eid + " (volume " + number(v) +
+                           "; N1-N2-N3 must turn counter-clockwise seen from N4)");
+    return;
+  }
+  std::vector<Index> distinct(nodes.begin(), nodes.end());
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  if (distinct.size() < 4)
+    throw InputError(pos, "N1-N8 of *ELEMENT_SOLID",
+                     "degenerate element " + eid + ": " + std::to_string(distinct.size()) +
+                         " distinct nodes (a solid needs at least 4)");
   double x[8][3];
   reference_coordinates(mesh, b, e, x);
   const double det = element::hex8_min_gauss_jacobian(x);
@@ -123,6 +149,41 @@ void check_geometry(const Mesh& mesh, const ElementBlock& b, std::size_t e, cons
     throw InputError(pos, "N1-N8 of *ELEMENT_SOLID",
                      "inverted or degenerate element " + eid + " (min det J = " + number(det) +
                          ")");
+}
+
+/// The element type of a solid part: ELFORM 10 tetrahedra, ELFORM 1 hexahedra (degenerate ones
+/// too) or, with *CONTROL_SOLID ESORT 1, tetrahedra when the part has only tetrahedra.
+element::ElementType solid_type(const model::Model& model, const model::Part& part, model::Id pid,
+                                const std::vector<std::size_t>& elems) {
+  const auto sec = model.sections.find(part.secid);
+  const int elform = sec == model.sections.end() ? 1 : sec->second.elform;
+  const auto& sol = model.solids;
+  std::size_t tets = 0, wedges = 0;
+  for (const std::size_t e : elems) {
+    if (is_tetrahedron(sol.nodes[e])) {
+      ++tets;
+    } else if (elform == 10) {
+      throw InputError(sol.pos[e], "N1-N8 of *ELEMENT_SOLID",
+                       "element " + std::to_string(sol.id[e]) + " of part " + std::to_string(pid) +
+                           " (ELFORM 10) is not a tetrahedron (" +
+                           std::to_string(distinct_nodes(sol.nodes[e])) +
+                           " distinct nodes; a tetrahedron is N1 N2 N3 N4 N4 N4 N4 N4)");
+    } else if (distinct_nodes(sol.nodes[e]) == 6) {
+      ++wedges;
+    }
+  }
+  if (elform == 10) return element::ElementType::Tet4;
+  if (model.control_solid.esort != 1 || (tets == 0 && wedges == 0))
+    return element::ElementType::Hex8;
+  if (wedges > 0 || tets != elems.size())
+    throw InputError(model.control_solid.pos, "ESORT",
+                     "part " + std::to_string(pid) + " has " + std::to_string(tets) +
+                         " tetrahedra and " + std::to_string(wedges) + " pentahedra among " +
+                         std::to_string(elems.size()) +
+                         " solids: ESORT 1 would make them ELFORM 10 and ELFORM 15 (pentahedra "
+                         "are not supported, nor a part of mixed types); use ESORT 0 "
+                         "(degenerate hexahedra) or a part of its own for the tetrahedra");
+  return element::ElementType::Tet4;
 }
 
 /// Key of a face independent of node order and start.
@@ -484,6 +545,7 @@ Setup build_setup(const model::Model& model) {
     const model::Part& part = model.parts.at(pid);
     ElementBlock b;
     b.type = pe.shell ? element::ElementType::Shell4 : element::ElementType::Hex8;
+    if (!pe.shell) b.type = solid_type(model, part, pid, elems);
     b.part_id = pid;
     b.name = part.title.empty() ? "part " + std::to_string(pid) : part.title;
     b.law = make_law(model.materials.at(part.mid), model);
@@ -505,8 +567,9 @@ Setup build_setup(const model::Model& model) {
     if (!pe.shell) {
       for (std::size_t e : elems) {
         b.element_id.push_back(model.solids.id[e]);
-        for (model::Id nid : model.solids.nodes[e])
-          b.conn.push_back(node_of(s, nid, model.solids.pos[e], "N"));
+        for (int a = 0; a < npe; ++a)
+          b.conn.push_back(node_of(s, model.solids.nodes[e][a], model.solids.pos[e], "N"));
+        if (distinct_nodes(model.solids.nodes[e]) < 8) b.controls.degenerate = true;
         check_geometry(mesh, b, b.size() - 1, model.solids.pos[e]);
       }
     } else {

@@ -189,7 +189,7 @@ std::string cube(const std::string& element, bool flat = false) {
 TEST(Setup, ElementGeometryIsChecked) {
   // Elements the hex8 cannot integrate stop the setup with the element card named: an inverted
   // one (top and bottom faces swapped: the mirror image, det J < 0 everywhere), a flat one
-  // (det J = 0) and one with a repeated node.
+  // (det J = 0) and one of three distinct nodes.
   EXPECT_EQ(setup_error(cube("1,1,1,2,3,4,5,6,7,8")), "");
   const std::string inverted = setup_error(cube("1,1,5,6,7,8,1,2,3,4"));
   EXPECT_NE(inverted.find("conflict.k:21: error in field N1-N8 of *ELEMENT_SOLID: inverted or "
@@ -199,9 +199,11 @@ TEST(Setup, ElementGeometryIsChecked) {
   EXPECT_NE(inverted.find("\n    1,1,5,6,7,8,1,2,3,4"), std::string::npos) << inverted;
   const std::string flat = setup_error(cube("1,1,1,2,3,4,5,6,7,8", true));
   EXPECT_NE(flat.find("inverted or degenerate element 1"), std::string::npos) << flat;
-  const std::string repeated = setup_error(cube("1,1,1,2,3,4,5,6,7,7"));
-  EXPECT_NE(repeated.find("field N8 of *ELEMENT_SOLID: degenerate element 1: node 7 appears as N7 "
-                          "and N8"),
+  // Repeated nodes make a degenerate hexahedron, as in LS-DYNA (ESORT 0), if it keeps a
+  // volume: four distinct nodes at least, det J > 0 at the Gauss points.
+  EXPECT_EQ(setup_error(cube("1,1,1,2,3,4,5,6,7,7")), "");
+  const std::string repeated = setup_error(cube("1,1,1,2,3,3,3,3,3,3"));
+  EXPECT_NE(repeated.find("field N1-N8 of *ELEMENT_SOLID: degenerate element 1: 3 distinct nodes"),
             std::string::npos)
       << repeated;
 }

@@ -405,15 +405,23 @@ void read_database_history_node(ReadContext& ctx, const Block& block) {
   }
 }
 
-/// *CONTROL_SOLID: ESORT (degenerate hexahedra as tetrahedra or pentahedra) must be 0, since
-/// Crumple keeps them as hexahedra; the other fields (tet and failure options of elements it
-/// does not have) must hold their defaults.
-void read_control_solid(ReadContext&, const Block& block) {
+/// *CONTROL_SOLID: ESORT 0 keeps degenerate hexahedra as such, 1 makes the tetrahedra of
+/// ELFORM 1 parts one-point tetrahedra (ELFORM 10; pentahedra would go to ELFORM 15, which is
+/// refused where a part has one); the other fields (tet and failure options of elements
+/// Crumple does not have) must hold their defaults.
+void read_control_solid(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef card1[] = {{"ESORT"},  {"FMATRX"},  {"NIPTETS"}, {"SWLOCL"},
                                        {"PSFAIL"}, {"T10JTOL"}, {"ICOH"},    {"TET13K"}};
   CardStream cards(block);
   if (const std::optional<Card> c = cards.next_optional(card1)) {
-    c->require_zero("ESORT", "degenerate solids sorted to tetrahedra and pentahedra");
+    check_once(ctx.model.control_solid.pos, block);
+    const int esort = c->integer("ESORT");
+    if (esort != 0 && esort != 1)
+      throw c->error("ESORT", "must be 0 (degenerate hexahedra kept) or 1 (tetrahedra sorted to "
+                              "ELFORM 10), got '" +
+                                  c->text("ESORT") + "'");
+    ctx.model.control_solid.esort = esort;
+    ctx.model.control_solid.pos = c->pos();
     c->require_defaults("*CONTROL_SOLID options", {{"NIPTETS", 4.0}, {"SWLOCL", 1.0}}, {"ESORT"});
   }
   cards.skip_rest(); // optional cards 2-3: PM1-PM10 (element sorting), tet options

@@ -30,6 +30,9 @@ void add_solid(ReadContext& ctx, const Card& first, const Card& nodes) {
   std::array<Id, 8> n{};
   static constexpr std::string_view names[8] = {"N1", "N2", "N3", "N4", "N5", "N6", "N7", "N8"};
   for (int i = 0; i < 8; ++i) n[i] = nodes.id(names[i]);
+  // A tetrahedron written N1-N4 with N5-N8 blank is N1 N2 N3 N4 N4 N4 N4 N4.
+  if (n[3] != 0 && n[4] == 0 && n[5] == 0 && n[6] == 0 && n[7] == 0)
+    for (int i = 4; i < 8; ++i) n[i] = n[3];
   s.id.push_back(eid);
   s.part.push_back(first.id("PID"));
   s.nodes.push_back(n);
@@ -243,9 +246,10 @@ void read_section_solid(ReadContext& ctx, const Block& block) {
   // both are taken as the default 1.
   s.elform = c.integer("ELFORM", 1);
   if (s.elform == 0) s.elform = 1;
-  if (s.elform != 1)
+  if (s.elform != 1 && s.elform != 10)
     throw c.error("ELFORM", "solid formulation " + c.text("ELFORM") +
-                                " is not supported (only ELFORM 1, constant-stress hexahedron)");
+                                " is not supported (ELFORM 1, the one-point hexahedron, and 10, "
+                                "the one-point tetrahedron)");
   s.pos = c.pos();
   cards.expect_end();
   if (ctx.model.shell_sections.contains(s.id))

@@ -352,9 +352,9 @@ TEST(DeckErrors, ControlsWithoutPhysicsReadAndDynamicRelaxationIsRefused) {
                     "*DATABASE_SECFORC\n1.0\n*DATABASE_CROSS_SECTION_PLANE\n1,0,0,0,0,0,1\n"
                     "*SET_NODE_LIST\n3\n1,2\n*DATABASE_HISTORY_NODE_SET\n3\n"),
       "controls2.k"));
-  const std::string esort = "1";
+  const std::string esort = "2";
   expect_error(cube_deck("", "*CONTROL_SOLID\n" + esort + "\n"), esort, "ESORT of *CONTROL_SOLID",
-               {"unsupported"});
+               {"must be 0", "or 1"});
   const std::string soln = "1";
   expect_error(cube_deck("", "*CONTROL_SOLUTION\n" + soln + "\n"), soln,
                "SOLN of *CONTROL_SOLUTION", {"unsupported", "thermal"});

@@ -1,0 +1,153 @@
+#include "element/tet4_forces.hpp"
+
+#include "element/solid_update.hpp"
+#include "element/tet4.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
+namespace crumple::element {
+
+double tet4_step_wave_speed(const material::Elastic& el) {
+  return std::sqrt(std::max(3.0 * el.bulk, 2.0 * el.shear) / el.rho);
+}
+
+namespace {
+
+struct TetKinematics {
+  double b[kLanes][4][3];
+  double d[6][kLanes], w[3][kLanes];
+  double vol[kLanes], vol_mid[kLanes];
+  bool ok[kLanes];
+  double unapplied[kLanes];
+};
+
+template <class Law>
+ElementReduction forces(const Law& law, const SolidControls& controls,
+                        std::span<const std::int32_t> conn, std::size_t count, const NodalFields& n,
+                        double dt, std::size_t batch_begin, std::size_t batch_end, ElementState& st,
+                        double* corner) {
+  ElementReduction red;
+  const material::Elastic& el = material::elastic_constants(law);
+  const double rho = el.rho;
+  const double c = el.wave_speed();
+  const double c_step = tet4_step_wave_speed(el);
+  const auto vars = law.state_variables();
+  const double fail = material::failure_strain(law), tdel = material::deletion_step(law);
+  int plastic = -1;
+  for (int j = 0; j < static_cast<int>(vars.size()); ++j)
+    if (vars[j].name == "plastic_strain") plastic = j;
+
+  TetKinematics k;
+  const std::size_t first = batch_begin * kLanes;
+  for (std::size_t bt = batch_begin; bt < batch_end; ++bt) {
+    const std::size_t e0 = bt * kLanes;
+    const int lanes = static_cast<int>(std::min<std::size_t>(kLanes, count - e0));
+    double* failed = st.failed.empty() ? nullptr : st.failed.batch(bt);
+    for (int l = 0; l < lanes; ++l) {
+      for (int q = 0; q < 6; ++q) k.d[q][l] = 0.0;
+      for (int q = 0; q < 3; ++q) k.w[q][l] = 0.0;
+      k.ok[l] = false;
+      if (failed && failed[l] != 0.0) continue;
+      const std::int32_t* cn = &conn[4 * (e0 + l)];
+      double x[4][3], v[4][3], xm[4][3], bm[4][3];
+      for (int a = 0; a < 4; ++a) {
+        const std::int32_t i = cn[a];
+        x[a][0] = n.x[i];
+        x[a][1] = n.y[i];
+        x[a][2] = n.z[i];
+        v[a][0] = n.vx[i];
+        v[a][1] = n.vy[i];
+        v[a][2] = n.vz[i];
+        for (int j = 0; j < 3; ++j) xm[a][j] = x[a][j] - 0.5 * dt * v[a][j];
+      }
+      // D, W on the mid-step configuration; forces with b at x^{n+1}.
+      k.vol_mid[l] = tet4_volume_derivatives(xm, bm);
+      k.vol[l] = tet4_volume_derivatives(x, k.b[l]);
+      k.ok[l] = k.vol[l] > 0.0 && k.vol_mid[l] > 0.0 && std::isfinite(k.vol[l]);
+      if (!k.ok[l]) {
+        if (red.bad_element < 0) {
+          red.bad_element = static_cast<std::int64_t>(e0 + l);
+          red.bad_volume = k.vol[l];
+        }
+        continue;
+      }
+      double lg[3][3] = {};
+      const double inv = 1.0 / k.vol_mid[l];
+      for (int a = 0; a < 4; ++a)
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) lg[i][j] += v[a][i] * bm[a][j] * inv;
+      k.d[0][l] = lg[0][0];
+      k.d[1][l] = lg[1][1];
+      k.d[2][l] = lg[2][2];
+      k.d[3][l] = 0.5 * (lg[0][1] + lg[1][0]);
+      k.d[4][l] = 0.5 * (lg[1][2] + lg[2][1]);
+      k.d[5][l] = 0.5 * (lg[2][0] + lg[0][2]);
+      k.w[0][l] = 0.5 * (lg[0][1] - lg[1][0]);
+      k.w[1][l] = 0.5 * (lg[1][2] - lg[2][1]);
+      k.w[2][l] = 0.5 * (lg[2][0] - lg[0][2]);
+    }
+
+    double* stress = st.stress.batch(bt);
+    if (dt > 0.0)
+      update_solid_points(law, lanes, dt, {k.d, k.w, k.vol_mid, k.ok, k.unapplied}, st, bt, failed,
+                          fail, plastic, red);
+
+    for (int l = 0; l < lanes; ++l) {
+      const std::size_t e = e0 + l;
+      double* out = corner + 12 * (e - first);
+      if (!k.ok[l]) {
+        std::fill(out, out + 12, 0.0);
+        continue;
+      }
+      const auto& b = k.b[l];
+      const double vol = k.vol[l];
+      const double tr_d = k.d[0][l] + k.d[1][l] + k.d[2][l];
+      const double length = tet4_step_length(b, vol);
+      // Bulk viscosity q = rho L (Q1 L trD^2 - Q2 c trD) in compression, as for the hex.
+      double q = 0.0, q_speed = 0.0;
+      if (tr_d < 0.0) {
+        q = rho * length * (controls.q1 * length * tr_d * tr_d - controls.q2 * c * tr_d);
+        q_speed = controls.q2 * c + controls.q1 * length * (-tr_d);
+      }
+      const double dt_e = length / (q_speed + std::sqrt(q_speed * q_speed + c_step * c_step));
+      if (failed && dt_e < tdel) {
+        failed[l] = 1.0;
+        ++red.failed;
+        if (dt > 0.0) red.d_internal -= k.unapplied[l];
+        std::fill(out, out + 12, 0.0);
+        continue;
+      }
+      if (tr_d < 0.0) red.d_internal += -q * tr_d * k.vol_mid[l] * dt;
+      if (dt_e < red.dt_min) {
+        red.dt_min = dt_e;
+        red.dt_element = static_cast<std::int64_t>(e);
+      }
+      const double sxx = stress[0 * kLanes + l] - q, syy = stress[1 * kLanes + l] - q;
+      const double szz = stress[2 * kLanes + l] - q, s3 = stress[3 * kLanes + l];
+      const double s4 = stress[4 * kLanes + l], s5 = stress[5 * kLanes + l];
+      for (int a = 0; a < 4; ++a) {
+        out[3 * a + 0] = -std::fma(sxx, b[a][0], std::fma(s3, b[a][1], s5 * b[a][2]));
+        out[3 * a + 1] = -std::fma(s3, b[a][0], std::fma(syy, b[a][1], s4 * b[a][2]));
+        out[3 * a + 2] = -std::fma(s5, b[a][0], std::fma(s4, b[a][1], szz * b[a][2]));
+      }
+    }
+  }
+  return red;
+}
+
+} // namespace
+
+ElementReduction tet4_forces(const material::Law& law, const SolidControls& controls,
+                             std::span<const std::int32_t> conn, std::size_t count,
+                             const NodalFields& nodes, double dt, std::size_t batch_begin,
+                             std::size_t batch_end, ElementState& state, double* corner) {
+  return std::visit(
+      [&](const auto& m) {
+        return forces(m, controls, conn, count, nodes, dt, batch_begin, batch_end, state, corner);
+      },
+      law);
+}
+
+} // namespace crumple::element
