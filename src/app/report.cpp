@@ -89,11 +89,12 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
   const auto& mesh = s.mesh();
   fmt::print(out, "Deck      {}\n", model.deck_file);
   if (!model.title.empty()) fmt::print(out, "Title     {}\n", model.title);
-  std::size_t hexes = 0, tets = 0, shells = 0;
+  std::size_t hexes = 0, tets = 0, shells = 0, discretes = 0;
   for (const auto& b : mesh.blocks)
-    (b.type == element::ElementType::Shell4 ? shells
-     : b.type == element::ElementType::Tet4 ? tets
-                                            : hexes) += b.size();
+    (b.type == element::ElementType::Shell4      ? shells
+     : b.type == element::ElementType::Tet4      ? tets
+     : b.type == element::ElementType::Discrete2 ? discretes
+                                                 : hexes) += b.size();
   std::string kinds;
   auto add = [&](std::size_t count, const char* what) {
     if (count) kinds += fmt::format("{}{} {}", kinds.empty() ? "" : ", ", count, what);
@@ -101,6 +102,7 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
   add(hexes, "hex8 one-point");
   add(tets, "tet4 one-point");
   add(shells, "Belytschko-Tsay shells");
+  add(discretes, "discrete springs and dampers");
   fmt::print(out, "Nodes     {}\nElements  {} ({})\n", mesh.num_nodes(), mesh.num_elements, kinds);
   if (model.units.given)
     fmt::print(out, "Units     length {}, time {}, mass {} (*CONTROL_UNITS)\n", model.units.length,

@@ -89,6 +89,10 @@ ElementState make_element_state(ElementType t, const material::Law& law,
     for (const auto& v : vars) initial.push_back(v.initial);
   ElementState s;
   s.stress = BatchedArray(count, 6 * points);
+  if (t == ElementType::Discrete2) { // force and elongation of the last evaluation
+    s.material = BatchedArray(count, 2);
+    return s;
+  }
   s.material = BatchedArray(count, static_cast<int>(initial.size()), initial);
   if (t == ElementType::Hex8 && controls.hourglass.form() == HourglassForm::Stiffness)
     s.hourglass = BatchedArray(count, 12);

@@ -16,6 +16,7 @@ enum class ElementType {
   Hex8,   ///< one-point hexahedron (solid ELFORM 1)
   Shell4, ///< Belytschko-Lin-Tsay quadrilateral shell, triangles as N3 = N4 (shell ELFORM 2)
   Tet4,   ///< constant-strain four-node tetrahedron (solid ELFORM 10)
+  Discrete2, ///< two-node axial spring or damper (*ELEMENT_DISCRETE)
 };
 
 struct ElementTraits {
@@ -34,6 +35,8 @@ constexpr ElementTraits traits(ElementType t) {
     return {"Belytschko-Tsay shell", 4, 1, true, "SHELL4"};
   case ElementType::Tet4:
     return {"tet4 one-point", 4, 1, false, "TETRA4"};
+  case ElementType::Discrete2:
+    return {"discrete spring/damper", 2, 1, false, "BAR2"};
   }
   return {};
 }
@@ -56,6 +59,8 @@ inline std::span<const std::array<int, 4>> contact_faces(ElementType t) {
     return shell4_faces;
   case ElementType::Tet4:
     return tet4_faces;
+  case ElementType::Discrete2:
+    return {};
   }
   return {};
 }

@@ -33,6 +33,23 @@ struct SolidElements {
   std::size_t size() const { return id.size(); }
 };
 
+/// *ELEMENT_DISCRETE: two-node springs and dampers (VID 0: along the nodes' axis).
+struct DiscreteElements {
+  std::vector<Id> id;
+  std::vector<Id> part;
+  std::vector<std::array<Id, 2>> nodes;
+  std::vector<double> scale;  ///< S (0 read as 1)
+  std::vector<double> offset; ///< OFFSET: initial elongation
+  std::vector<SourcePos> pos;
+  std::size_t size() const { return id.size(); }
+};
+
+/// *SECTION_DISCRETE: DRO 0 (translational); the other fields must hold their defaults.
+struct SectionDiscrete {
+  Id id = 0;
+  SourcePos pos;
+};
+
 /// *ELEMENT_SHELL (_THICKNESS), structure of arrays; triangles have N4 = N3.
 struct ShellElements {
   std::vector<Id> id;
@@ -90,8 +107,17 @@ enum class MaterialKind {
   PlasticKinematic,
   PiecewiseLinearPlasticity,
   PowerLawPlasticity,
-  Rigid
+  Rigid,
+  SpringElastic,         ///< *MAT_SPRING_ELASTIC (S01): K
+  DamperViscous,         ///< *MAT_DAMPER_VISCOUS (S02): DC
+  SpringNonlinearElastic ///< *MAT_SPRING_NONLINEAR_ELASTIC (S04): LCD
 };
+
+/// The laws of discrete elements (no density, no modulus).
+constexpr bool is_discrete(MaterialKind k) {
+  return k == MaterialKind::SpringElastic || k == MaterialKind::DamperViscous ||
+         k == MaterialKind::SpringNonlinearElastic;
+}
 
 /// One material card set. Fields that a kind does not use stay at their defaults.
 struct Material {
@@ -105,7 +131,9 @@ struct Material {
   double src = 0, srp = 0; ///< Cowper-Symonds C and P (MAT_003 SRC/SRP, MAT_024 C/P); 0 = off
   double fail = 0;     ///< effective plastic strain at failure (MAT_003 FS, MAT_024 FAIL); 0: none
   double tdel = 0;     ///< MAT_024 TDEL: an element whose stable step falls below it is deleted
-  double k = 0, n = 0; ///< MAT_018 strength coefficient and hardening exponent
+  double k = 0, n = 0; ///< MAT_018 strength coefficient and hardening exponent; S01: K
+  double dc = 0;       ///< S02 damping constant
+  Id lcd = 0;          ///< S04 force-deflection curve
   Id lcss = 0;         ///< MAT_024 yield-stress curve vs effective plastic strain
   std::vector<double> eps, es; ///< MAT_024 8-point table (only the given points)
   /// MAT_020 constraints: CMO (0 none, +1 global CON1/CON2 codes; others rejected),
@@ -418,6 +446,8 @@ struct Model {
   std::string deck_file;
   Nodes nodes;
   SolidElements solids;
+  DiscreteElements discretes;
+  std::map<Id, SectionDiscrete> discrete_sections;
   ShellElements shells;
   std::map<Id, Part> parts;
   std::map<Id, SectionSolid> sections; ///< *SECTION_SOLID

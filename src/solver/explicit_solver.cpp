@@ -1,5 +1,6 @@
 #include "solver/explicit_solver.hpp"
 
+#include "element/discrete.hpp"
 #include "element/hex8_forces.hpp"
 #include "element/shell_forces.hpp"
 #include "element/tet4_forces.hpp"
@@ -57,6 +58,25 @@ Solver::Solver(const model::Model& model, RunOptions options)
   }
   n.mass = lumped_masses(mesh, mesh.rotations ? &n.inertia : nullptr);
   for (const auto& [node, m] : setup_.point_masses) n.mass[node] += m;
+  // Discrete elements have no mass: their stable steps come from their nodes'.
+  for (auto& b : setup_.mesh.blocks) {
+    if (b.type != element::ElementType::Discrete2) continue;
+    for (std::size_t e = 0; e < b.size(); ++e) {
+      const auto nd = b.nodes(e);
+      for (const Index i : nd)
+        if (!(n.mass[i] > 0.0))
+          throw InputError(
+              model.discretes.pos.at(static_cast<std::size_t>(
+                  std::find(model.discretes.id.begin(), model.discretes.id.end(), b.element_id[e]) -
+                  model.discretes.id.begin())),
+              "N1-N2 of *ELEMENT_DISCRETE",
+              "node " + std::to_string(mesh.node_id[i]) + " of discrete element " +
+                  std::to_string(b.element_id[e]) +
+                  " has no mass (no element with mass and no *ELEMENT_MASS on it)");
+      b.discrete.step[e] =
+          element::discrete_step(b.discrete.law, b.discrete.scale[e], n.mass[nd[0]], n.mass[nd[1]]);
+    }
+  }
   moment_loads_ = std::any_of(setup_.point_loads.begin(), setup_.point_loads.end(),
                               [](const PointLoad& p) { return p.comp >= 3; });
   rigid_ = setup_.rigid_bodies;
@@ -482,6 +502,11 @@ void Solver::compute_element_forces() {
       partial[c] =
           element::hex8_forces(b.law, b.controls, b.conn, b.size(), fields, dt, ch.batch_begin,
                                ch.batch_end, state_.blocks[ch.block], corner);
+      break;
+    case element::ElementType::Discrete2:
+      partial[c] =
+          element::discrete_forces(b.discrete, b.conn, b.size(), fields, dt, ch.batch_begin,
+                                   ch.batch_end, state_.blocks[ch.block], corner);
       break;
     case element::ElementType::Tet4:
       partial[c] =

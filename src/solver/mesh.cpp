@@ -18,6 +18,8 @@ double reference_volume(const Mesh& mesh, const ElementBlock& b, std::size_t e) 
   }
   case element::ElementType::Shell4:
     return reference_area(mesh, b, e) * b.thickness[e];
+  case element::ElementType::Discrete2:
+    return 0.0;
   case element::ElementType::Tet4: {
     double x[4][3];
     reference_coordinates(mesh, b, e, x);

@@ -3,6 +3,7 @@
 /// element type and one material (one block per part). Built once from model::Model, in a
 /// canonical order that depends on the deck's ids only: nodes by ascending id, blocks by part
 /// id, elements of a block by ascending id. A deck whose lines are shuffled builds the same mesh.
+#include "element/discrete.hpp"
 #include "element/element_state.hpp"
 #include "element/element_type.hpp"
 #include "material/material.hpp"
@@ -24,8 +25,9 @@ struct ElementBlock {
   std::string name;
   material::Law law;
   element::SolidControls controls;
-  element::ShellControls shell;  ///< shells: section, rule through the thickness, hourglass
-  std::vector<double> thickness; ///< shells: initial thickness of each element
+  element::ShellControls shell;    ///< shells: section, rule through the thickness, hourglass
+  std::vector<double> thickness;   ///< shells: initial thickness of each element
+  element::DiscreteBlock discrete; ///< discrete elements: law, lengths, scales, steps
   bool rigid = false; ///< a *MAT_RIGID part: no element forces, its nodes move with its body
   std::vector<model::Id> element_id;
   std::vector<Index> conn; ///< nodes_per_element() per element, in the type's node order

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <unordered_set>
 
@@ -29,6 +30,10 @@ material::Law make_law(const model::Material& m, const model::Model& model) {
   switch (m.kind) {
   case model::MaterialKind::Elastic:
   case model::MaterialKind::Rigid: // the elastic constants serve the contact stiffness
+    return elastic;
+  case model::MaterialKind::SpringElastic: // discrete laws: the block's DiscreteLaw (no mass)
+  case model::MaterialKind::DamperViscous:
+  case model::MaterialKind::SpringNonlinearElastic:
     return elastic;
   case model::MaterialKind::PlasticKinematic:
     j.sigy = m.sigy;
@@ -526,12 +531,17 @@ Setup build_setup(const model::Model& model) {
   // One block per part, parts in id order, elements in id order within a part. A part holds
   // one element type: its section's (validated).
   struct PartElements {
-    bool shell = false;
+    bool shell = false, discrete = false;
     std::vector<std::size_t> elems;
   };
   std::map<model::Id, PartElements> by_part;
   for (std::size_t e = 0; e < model.solids.size(); ++e)
     by_part[model.solids.part[e]].elems.push_back(e);
+  for (std::size_t e = 0; e < model.discretes.size(); ++e) {
+    auto& pe = by_part[model.discretes.part[e]];
+    pe.discrete = true;
+    pe.elems.push_back(e);
+  }
   for (std::size_t e = 0; e < model.shells.size(); ++e) {
     auto& pe = by_part[model.shells.part[e]];
     pe.shell = true;
@@ -539,13 +549,16 @@ Setup build_setup(const model::Model& model) {
   }
   for (auto& [pid, pe] : by_part) {
     auto& elems = pe.elems;
-    const auto& ids = pe.shell ? model.shells.id : model.solids.id;
+    const auto& ids = pe.shell      ? model.shells.id
+                      : pe.discrete ? model.discretes.id
+                                    : model.solids.id;
     std::sort(elems.begin(), elems.end(),
               [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
     const model::Part& part = model.parts.at(pid);
     ElementBlock b;
     b.type = pe.shell ? element::ElementType::Shell4 : element::ElementType::Hex8;
-    if (!pe.shell) b.type = solid_type(model, part, pid, elems);
+    if (pe.discrete) b.type = element::ElementType::Discrete2;
+    if (!pe.shell && !pe.discrete) b.type = solid_type(model, part, pid, elems);
     b.part_id = pid;
     b.name = part.title.empty() ? "part " + std::to_string(pid) : part.title;
     b.law = make_law(model.materials.at(part.mid), model);
@@ -564,7 +577,37 @@ Setup build_setup(const model::Model& model) {
     b.element_id.reserve(elems.size());
     const int npe = b.nodes_per_element();
     b.conn.reserve(npe * elems.size());
-    if (!pe.shell) {
+    if (pe.discrete) {
+      const model::Material& mat = model.materials.at(part.mid);
+      using Kind = element::DiscreteLaw::Kind;
+      auto& law = b.discrete.law;
+      law.kind = mat.kind == model::MaterialKind::SpringElastic   ? Kind::Elastic
+                 : mat.kind == model::MaterialKind::DamperViscous ? Kind::Damper
+                                                                  : Kind::NonlinearElastic;
+      law.k = mat.k;
+      law.c = mat.dc;
+      if (law.kind == Kind::NonlinearElastic) {
+        law.x = model.curves.at(mat.lcd).x;
+        law.y = model.curves.at(mat.lcd).y;
+      }
+      const auto& de = model.discretes;
+      for (std::size_t e : elems) {
+        b.element_id.push_back(de.id[e]);
+        for (int a = 0; a < 2; ++a) b.conn.push_back(node_of(s, de.nodes[e][a], de.pos[e], "N"));
+        const auto n = b.nodes(b.size() - 1);
+        const Vec3 d{mesh.x0[n[1]] - mesh.x0[n[0]], mesh.y0[n[1]] - mesh.y0[n[0]],
+                     mesh.z0[n[1]] - mesh.z0[n[0]]};
+        if (!(norm(d) > 0.0))
+          throw InputError(de.pos[e], "N1-N2 of *ELEMENT_DISCRETE",
+                           "discrete element " + std::to_string(de.id[e]) +
+                               " has coincident nodes: its axis is undefined (give a length, "
+                               "or an orientation vector, which is not supported)");
+        b.discrete.length0.push_back(norm(d));
+        b.discrete.scale.push_back(de.scale[e]);
+        b.discrete.offset.push_back(de.offset[e]);
+      }
+      b.discrete.step.assign(b.size(), std::numeric_limits<double>::infinity());
+    } else if (!pe.shell) {
       for (std::size_t e : elems) {
         b.element_id.push_back(model.solids.id[e]);
         for (int a = 0; a < npe; ++a)

@@ -15,9 +15,10 @@ namespace crumple::io::keyword {
 struct ReadContext {
   model::Model& model;
   const ReadOptions& options;
-  std::unordered_map<Id, std::size_t> node_index;  ///< node id -> index in model.nodes
-  std::unordered_map<Id, std::size_t> solid_index; ///< element id -> index in model.solids
-  std::unordered_map<Id, std::size_t> shell_index; ///< element id -> index in model.shells
+  std::unordered_map<Id, std::size_t> node_index{};     ///< node id -> index in model.nodes
+  std::unordered_map<Id, std::size_t> solid_index{};    ///< element id -> index in model.solids
+  std::unordered_map<Id, std::size_t> shell_index{};    ///< element id -> index in model.shells
+  std::unordered_map<Id, std::size_t> discrete_index{}; ///< element id -> index in discretes
   int rigid_walls_read = 0; ///< *RIGIDWALL_PLANAR keywords read (default ids 1, 2, ...)
   int contacts_read = 0;    ///< *CONTACT_* keywords read (default ids 1, 2, ...)
   /// Per entry of model.geometric_walls, the cards checked once the deck is read
@@ -27,7 +28,7 @@ struct ReadContext {
     SourcePos id_pos, motion_pos;
     std::string id_field, motion_field;
   };
-  std::vector<GeometricWallCards> geometric_walls;
+  std::vector<GeometricWallCards> geometric_walls{};
   /// *DATABASE_BINARY_D3PLOT NPLTC, resolved against ENDTIM after the whole deck is read.
   int d3plot_npltc = 0;
   /// *SET_NODE_LIST_GENERATE ranges, expanded once every node is known.
@@ -36,10 +37,10 @@ struct ReadContext {
     SourcePos pos;
     std::string field;
   };
-  std::vector<NodeRange> node_ranges;
+  std::vector<NodeRange> node_ranges{};
   /// *SET_PART_LIST_GENERATE ranges (NodeRange fields, ids of parts), expanded once every part
   /// is known.
-  std::vector<NodeRange> part_ranges;
+  std::vector<NodeRange> part_ranges{};
   /// *SET_NODE_ADD / _PART_ADD / _SEGMENT_ADD: a set made of other sets, resolved at the end.
   struct SetAdd {
     char kind = 'N'; ///< N node, P part, S segment
@@ -48,7 +49,7 @@ struct ReadContext {
     SourcePos pos;
     std::string field;
   };
-  std::vector<SetAdd> set_adds;
+  std::vector<SetAdd> set_adds{};
   /// *SET_SHELL_GENERATE / *SET_SOLID_GENERATE ranges (kind 'H' shell, 'S' solid), expanded
   /// once every element is known.
   struct ElementRange {
@@ -57,7 +58,7 @@ struct ReadContext {
     SourcePos pos;
     std::string field;
   };
-  std::vector<ElementRange> element_ranges;
+  std::vector<ElementRange> element_ranges{};
   /// *LOAD_SHELL_ELEMENT / _SET: pressures on shells, turned into segment pressures (the
   /// shells' N1-N4) once every shell is known.
   struct ShellPressure {
@@ -68,7 +69,7 @@ struct ReadContext {
     SourcePos pos;
     std::string field;
   };
-  std::vector<ShellPressure> shell_pressures;
+  std::vector<ShellPressure> shell_pressures{};
   /// *SET_NODE_GENERAL entries, expanded once every node and element is known.
   struct NodeGeneral {
     Id set = 0;
@@ -77,7 +78,7 @@ struct ReadContext {
     SourcePos pos;
     std::string field;
   };
-  std::vector<NodeGeneral> node_general;
+  std::vector<NodeGeneral> node_general{};
 };
 
 /// Error for a second definition of an id: names both places.
@@ -101,6 +102,8 @@ void read_part(ReadContext& ctx, const Block& block);
 void read_section_solid(ReadContext& ctx, const Block& block);
 void read_element_shell(ReadContext& ctx, const Block& block);
 void read_section_shell(ReadContext& ctx, const Block& block);
+void read_element_discrete(ReadContext& ctx, const Block& block);
+void read_section_discrete(ReadContext& ctx, const Block& block);
 
 // read_material.cpp
 void read_mat_elastic(ReadContext& ctx, const Block& block);
@@ -108,6 +111,9 @@ void read_mat_plastic_kinematic(ReadContext& ctx, const Block& block);
 void read_mat_power_law_plasticity(ReadContext& ctx, const Block& block);
 void read_mat_piecewise_linear_plasticity(ReadContext& ctx, const Block& block);
 void read_mat_rigid(ReadContext& ctx, const Block& block);
+void read_mat_spring_elastic(ReadContext& ctx, const Block& block);
+void read_mat_damper_viscous(ReadContext& ctx, const Block& block);
+void read_mat_spring_nonlinear_elastic(ReadContext& ctx, const Block& block);
 void read_hourglass(ReadContext& ctx, const Block& block);
 
 // read_sets.cpp

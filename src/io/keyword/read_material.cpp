@@ -212,4 +212,65 @@ void read_hourglass(ReadContext& ctx, const Block& block) {
   insert_unique(ctx.model.hourglass, h.id, std::move(h), c, "HGID", "hourglass");
 }
 
+namespace {
+
+/// A discrete element's material: MID and title (no density or modulus).
+model::Material discrete_material(const Block& block, const Card& c, std::string title,
+                                  model::MaterialKind kind) {
+  model::Material m;
+  m.id = c.positive_id("MID");
+  m.kind = kind;
+  m.keyword = block.name;
+  m.title = std::move(title);
+  m.pos = c.pos();
+  return m;
+}
+
+} // namespace
+
+/// `MID K`: F = K delta.
+void read_mat_spring_elastic(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef layout[] = {{"MID"}, {"K"}};
+  CardStream cards(block);
+  std::string title = optional_title(cards, block);
+  const Card card = cards.next(layout);
+  const Card* c = &card;
+  model::Material m =
+      discrete_material(block, card, std::move(title), model::MaterialKind::SpringElastic);
+  m.k = c->real("K");
+  if (!(m.k > 0 && m.k <= 1e100)) throw c->error("K", "stiffness must be positive");
+  cards.expect_end();
+  add_material(ctx, std::move(m), *c);
+}
+
+/// `MID DC`: F = DC rate.
+void read_mat_damper_viscous(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef layout[] = {{"MID"}, {"DC"}};
+  CardStream cards(block);
+  std::string title = optional_title(cards, block);
+  const Card card = cards.next(layout);
+  const Card* c = &card;
+  model::Material m =
+      discrete_material(block, card, std::move(title), model::MaterialKind::DamperViscous);
+  m.dc = c->real("DC");
+  if (!(m.dc > 0 && m.dc <= 1e100)) throw c->error("DC", "damping constant must be positive");
+  cards.expect_end();
+  add_material(ctx, std::move(m), *c);
+}
+
+/// `MID LCD LCR`: F = LCD(delta); LCR (rate effects) must be 0.
+void read_mat_spring_nonlinear_elastic(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef layout[] = {{"MID"}, {"LCD"}, {"LCR"}};
+  CardStream cards(block);
+  std::string title = optional_title(cards, block);
+  const Card card = cards.next(layout);
+  const Card* c = &card;
+  model::Material m =
+      discrete_material(block, card, std::move(title), model::MaterialKind::SpringNonlinearElastic);
+  m.lcd = c->positive_id("LCD");
+  c->require_zero("LCR", "rate effects on the force");
+  cards.expect_end();
+  add_material(ctx, std::move(m), *c);
+}
+
 } // namespace crumple::io::keyword

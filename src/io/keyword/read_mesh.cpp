@@ -257,4 +257,56 @@ void read_section_solid(ReadContext& ctx, const Block& block) {
   insert_unique(ctx.model.sections, s.id, std::move(s), c, "SECID", "section");
 }
 
+/// `EID PID N1 N2 VID S PF OFFSET` (I8 x 5, E16, I8, E16): VID 0 (the nodes' axis) only;
+/// S 0 is read as 1; PF (output flag) has no effect.
+void read_element_discrete(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef layout[] = {{"EID", 8}, {"PID", 8}, {"N1", 8}, {"N2", 8},
+                                        {"VID", 8}, {"S", 16},  {"PF", 8}, {"OFFSET", 16}};
+  model::DiscreteElements& d = ctx.model.discretes;
+  for (CardStream cards(block); cards.more();) {
+    const Card c = cards.next(layout);
+    const Id eid = c.positive_id("EID");
+    const auto [it, inserted] = ctx.discrete_index.emplace(eid, d.size());
+    if (!inserted) throw duplicate_error(c, "EID", "discrete element", eid, d.pos[it->second]);
+    c.require_zero("VID", "orientation vector (the spring acts along its nodes' axis)");
+    c.integer("PF");
+    const Id n1 = c.positive_id("N1"), n2 = c.positive_id("N2");
+    if (n1 == n2) throw c.error("N2", "a discrete element needs two distinct nodes");
+    const double sc = c.real("S");
+    d.id.push_back(eid);
+    d.part.push_back(c.positive_id("PID"));
+    d.nodes.push_back({n1, n2});
+    d.scale.push_back(sc == 0 ? 1.0 : sc);
+    d.offset.push_back(c.real("OFFSET"));
+    d.pos.push_back(c.pos());
+  }
+}
+
+/// Card 1 `SECID DRO KD V0 CL FD`, card 2 `CDL TDL`: DRO 0 (translational); the dynamic
+/// magnification, clearance, failure and deflection limits must hold their defaults.
+void read_section_discrete(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef card1[] = {{"SECID"}, {"DRO"}, {"KD"}, {"V0"}, {"CL"}, {"FD"}};
+  static constexpr FieldDef card2[] = {{"CDL"}, {"TDL"}};
+  CardStream cards(block);
+  if (block.has_option("TITLE")) cards.next_title();
+  while (cards.more()) {
+    const Card c = cards.next(card1);
+    model::SectionDiscrete s;
+    s.id = c.positive_id("SECID");
+    s.pos = c.pos();
+    c.require_zero("DRO", "torsional discrete elements");
+    c.require_zero("KD", "dynamic magnification factor");
+    c.require_zero("V0", "test velocity of the dynamic magnification");
+    c.require_zero("CL", "clearance");
+    c.require_zero("FD", "failure deflection");
+    if (const std::optional<Card> c2 = cards.next_optional(card2)) {
+      c2->require_zero("CDL", "compressive deflection limit");
+      c2->require_zero("TDL", "tensile deflection limit");
+    }
+    if (ctx.model.sections.contains(s.id) || ctx.model.shell_sections.contains(s.id))
+      throw c.error("SECID", "section " + std::to_string(s.id) + " is defined twice");
+    insert_unique(ctx.model.discrete_sections, s.id, std::move(s), c, "SECID", "section");
+  }
+}
+
 } // namespace crumple::io::keyword

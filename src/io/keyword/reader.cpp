@@ -41,6 +41,8 @@ constexpr KeywordEntry keyword_table[] = {
     {"*SECTION_SOLID", "TITLE", read_section_solid},
     {"*ELEMENT_SHELL", "THICKNESS", read_element_shell},
     {"*SECTION_SHELL", "TITLE", read_section_shell},
+    {"*ELEMENT_DISCRETE", "", read_element_discrete},
+    {"*SECTION_DISCRETE", "TITLE", read_section_discrete},
     {"*MAT_ELASTIC", "TITLE", read_mat_elastic},
     {"*MAT_001", "TITLE", read_mat_elastic},
     {"*MAT_PLASTIC_KINEMATIC", "TITLE", read_mat_plastic_kinematic},
@@ -51,6 +53,12 @@ constexpr KeywordEntry keyword_table[] = {
     {"*MAT_024", "TITLE", read_mat_piecewise_linear_plasticity},
     {"*MAT_RIGID", "TITLE", read_mat_rigid},
     {"*MAT_020", "TITLE", read_mat_rigid},
+    {"*MAT_SPRING_ELASTIC", "TITLE", read_mat_spring_elastic},
+    {"*MAT_S01", "TITLE", read_mat_spring_elastic},
+    {"*MAT_DAMPER_VISCOUS", "TITLE", read_mat_damper_viscous},
+    {"*MAT_S02", "TITLE", read_mat_damper_viscous},
+    {"*MAT_SPRING_NONLINEAR_ELASTIC", "TITLE", read_mat_spring_nonlinear_elastic},
+    {"*MAT_S04", "TITLE", read_mat_spring_nonlinear_elastic},
     {"*HOURGLASS", "TITLE", read_hourglass},
     {"*DEFINE_CURVE", "TITLE", read_define_curve},
     {"*DEFINE_VECTOR", "TITLE", read_define_vector},
@@ -206,7 +214,7 @@ model::Model read_blocks(std::vector<Block> blocks, const std::string& deck_file
                          const ReadOptions& options) {
   model::Model m;
   m.deck_file = deck_file;
-  ReadContext ctx{m, options, {}, {}, {}, 0, 0, {}, 0, {}};
+  ReadContext ctx{.model = m, .options = options};
   // *PARAMETER first: any field of any keyword may take a parameter's value.
   Parameters parameters;
   parameters.read(blocks);

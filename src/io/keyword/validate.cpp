@@ -71,9 +71,9 @@ public:
 private:
   void check_deck() const {
     if (m_.nodes.size() == 0) throw InputError(m_.deck_file + ": error: the deck has no *NODE");
-    if (m_.solids.size() == 0 && m_.shells.size() == 0)
-      throw InputError(m_.deck_file +
-                       ": error: the deck has no elements (*ELEMENT_SOLID, *ELEMENT_SHELL)");
+    if (m_.solids.size() == 0 && m_.shells.size() == 0 && m_.discretes.size() == 0)
+      throw InputError(m_.deck_file + ": error: the deck has no elements (*ELEMENT_SOLID, "
+                                      "*ELEMENT_SHELL, *ELEMENT_DISCRETE)");
     const model::Termination& t = m_.termination;
     if (!t.given)
       throw InputError(m_.deck_file +
@@ -115,6 +115,21 @@ private:
                          "solid element " + std::to_string(s.id[e]) + " is in part " +
                              std::to_string(s.part[e]) + ", whose section " +
                              std::to_string(p->second.secid) + " is a *SECTION_SHELL");
+    }
+    const model::DiscreteElements& de = m_.discretes;
+    for (std::size_t e = 0; e < de.size(); ++e) {
+      const std::string eid = "discrete element " + std::to_string(de.id[e]);
+      const auto p = m_.parts.find(de.part[e]);
+      if (p == m_.parts.end())
+        throw InputError(de.pos[e], "PID of *ELEMENT_DISCRETE",
+                         eid + ": undefined part " + std::to_string(de.part[e]));
+      for (int i = 0; i < 2; ++i)
+        node_exists(de.nodes[e][i], de.pos[e],
+                    "N" + std::to_string(i + 1) + " of *ELEMENT_DISCRETE", eid + ": ");
+      if (!m_.discrete_sections.contains(p->second.secid))
+        throw InputError(de.pos[e], "PID of *ELEMENT_DISCRETE",
+                         eid + " is in part " + std::to_string(de.part[e]) + ", whose section " +
+                             std::to_string(p->second.secid) + " is not a *SECTION_DISCRETE");
     }
     const model::ShellElements& sh = m_.shells;
     for (std::size_t e = 0; e < sh.size(); ++e) {
@@ -160,14 +175,27 @@ private:
 
   void check_parts() const {
     for (const auto& [id, p] : m_.parts) {
-      if (!m_.sections.contains(p.secid) && !m_.shell_sections.contains(p.secid))
+      const bool discrete_section = m_.discrete_sections.contains(p.secid);
+      if (!m_.sections.contains(p.secid) && !m_.shell_sections.contains(p.secid) &&
+          !discrete_section)
         throw InputError(p.pos, "SECID of *PART",
                          "part " + std::to_string(id) + ": undefined section " +
-                             std::to_string(p.secid) + " (*SECTION_SOLID, *SECTION_SHELL)");
+                             std::to_string(p.secid) +
+                             " (*SECTION_SOLID, *SECTION_SHELL, *SECTION_DISCRETE)");
       if (!m_.materials.contains(p.mid))
         throw InputError(p.pos, "MID of *PART",
                          "part " + std::to_string(id) + ": undefined material " +
                              std::to_string(p.mid));
+      // Springs and dampers take the discrete laws, and only they do.
+      const auto& mat = m_.materials.at(p.mid);
+      if (discrete_section != model::is_discrete(mat.kind))
+        throw InputError(p.pos, "MID of *PART",
+                         "part " + std::to_string(id) + ": material " + std::to_string(p.mid) +
+                             " (" + mat.keyword + ") " +
+                             (discrete_section ? "is not a spring or damper law for the "
+                                                 "*SECTION_DISCRETE of the part"
+                                               : "is a law of discrete elements, and the part's "
+                                                 "section is not a *SECTION_DISCRETE"));
       if (p.hgid != 0 && !m_.hourglass.contains(p.hgid))
         throw InputError(p.pos, "HGID of *PART",
                          "part " + std::to_string(id) + ": undefined hourglass " +
@@ -183,6 +211,17 @@ private:
         return InputError(mat.pos, of(field, kw),
                           "material " + std::to_string(id) + ": " + message);
       };
+      if (model::is_discrete(mat.kind)) {
+        if (mat.kind == MaterialKind::SpringNonlinearElastic) {
+          curve_exists(mat.lcd, mat.pos, of("LCD", kw));
+          const auto& c = m_.curves.at(mat.lcd);
+          for (std::size_t i = 1; i < c.x.size(); ++i)
+            if (!(c.x[i] > c.x[i - 1]))
+              throw fail("LCD", "the force-deflection curve " + std::to_string(mat.lcd) +
+                                    " must have increasing deflections");
+        }
+        continue;
+      }
       if (mat.ro <= 0) throw fail("RO", "density must be positive, got " + num(mat.ro));
       if (mat.e <= 0) throw fail("E", "Young's modulus must be positive, got " + num(mat.e));
       // Far beyond any unit system: wave speeds, masses and energies of such numbers overflow.
