@@ -153,13 +153,24 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
                  w.initially_behind, w.worst_node, w.worst_depth);
     fmt::print(out, "\n");
   }
+  std::size_t welds = 0, welded = 0;
   for (const auto& b : s.rigid_bodies())
-    fmt::print(out,
-               "Rigid body {:<11} {} {}: {} nodes, mass {:.6g}, centre ({:.6g}, {:.6g}, {:.6g}), "
-               "velocity ({:.6g}, {:.6g}, {:.6g}){}\n",
-               b.part(), model.parts.contains(b.part()) ? "part" : "nodal rigid body", b.part(),
-               b.node_count(), b.mass(), b.com()[0], b.com()[1], b.com()[2], b.v()[0], b.v()[1],
-               b.v()[2], b.body.motions.empty() ? "" : ", prescribed motion");
+    if (b.body.weld) {
+      ++welds;
+      welded += b.node_count();
+    }
+  if (welds > 0)
+    fmt::print(
+        out, "Spot welds              {} rigid links of {} nodes (welds sharing a node are one)\n",
+        welds, welded);
+  for (const auto& b : s.rigid_bodies())
+    if (!b.body.weld)
+      fmt::print(out,
+                 "Rigid body {:<11} {} {}: {} nodes, mass {:.6g}, centre ({:.6g}, {:.6g}, {:.6g}), "
+                 "velocity ({:.6g}, {:.6g}, {:.6g}){}\n",
+                 b.part(), model.parts.contains(b.part()) ? "part" : "nodal rigid body", b.part(),
+                 b.node_count(), b.mass(), b.com()[0], b.com()[1], b.com()[2], b.v()[0], b.v()[1],
+                 b.v()[2], b.body.motions.empty() ? "" : ", prescribed motion");
   for (const auto& c : s.contacts()) {
     const auto& ci = *std::find_if(model.contacts.begin(), model.contacts.end(),
                                    [&](const auto& x) { return x.id == c.id; });

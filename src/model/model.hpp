@@ -233,6 +233,21 @@ struct NodalRigidBody {
   SourcePos pos;
 };
 
+/// *CONSTRAINED_SPOTWELD (two nodes) and *CONSTRAINED_GENERALIZED_WELD_SPOT (a node set): the
+/// nodes move as one rigid body (welds sharing a node make one); failure is not supported.
+struct Weld {
+  std::vector<Id> nodes; ///< *CONSTRAINED_SPOTWELD N1 N2
+  Id nsid = 0;           ///< *CONSTRAINED_GENERALIZED_WELD_SPOT NSID
+  std::string keyword;
+  SourcePos pos;
+};
+
+/// *CONSTRAINED_RIGID_BODIES: rigid part PIDC moves with rigid part PIDL (one body).
+struct RigidBodyMerge {
+  Id pidl = 0, pidc = 0;
+  SourcePos pos;
+};
+
 /// *CONSTRAINED_EXTRA_NODES_NODE / _SET: nodes that move with the rigid part PID.
 struct ExtraNodes {
   Id pid = 0, target = 0;
@@ -467,6 +482,8 @@ struct Model {
   std::vector<Spc> spcs;
   std::vector<PrescribedMotion> prescribed;
   std::vector<NodalRigidBody> nodal_rigid_bodies;
+  std::vector<Weld> welds;
+  std::vector<RigidBodyMerge> rigid_body_merges;
   std::vector<ExtraNodes> extra_nodes;
   std::vector<PointMass> point_masses;
   std::vector<InitialVelocity> initial_velocities;

@@ -35,6 +35,7 @@ struct RigidBody {
   };
 
   model::Id part = 0;
+  bool weld = false; ///< the nodes of spot welds (*CONSTRAINED_SPOTWELD, ..._WELD_SPOT)
   std::vector<std::int32_t> nodes;
   double mass = 0.0;           ///< set by initialize()
   Vec3 com0{};                 ///< centre of mass at t = 0, set by initialize()

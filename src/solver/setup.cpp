@@ -790,6 +790,31 @@ Setup build_setup(const model::Model& model) {
     constrain(body, mat.cmo, mat.con1, mat.con2);
     s.rigid_bodies.push_back(std::move(body));
   }
+  // *CONSTRAINED_RIGID_BODIES: the constrained part's nodes join the lead's body.
+  for (const auto& r : model.rigid_body_merges) {
+    auto body_of = [&](model::Id pid) {
+      const auto it = std::find_if(s.rigid_bodies.begin(), s.rigid_bodies.end(),
+                                   [&](const RigidBody& b) { return b.part == pid; });
+      if (it == s.rigid_bodies.end())
+        throw InputError(r.pos, "PIDL",
+                         "rigid part " + std::to_string(pid) +
+                             " has no elements, or was merged into another body already");
+      return it;
+    };
+    const auto c = body_of(r.pidc);
+    std::vector<std::int32_t> moved = std::move(c->nodes);
+    s.rigid_bodies.erase(c);
+    auto l = body_of(r.pidl);
+    l->nodes.insert(l->nodes.end(), moved.begin(), moved.end());
+    unique_sorted(l->nodes);
+    for (const auto& pm : model.prescribed)
+      if (pm.is_rigid && pm.target == r.pidc)
+        throw InputError(pm.pos, "PID",
+                         "rigid part " + std::to_string(r.pidc) + " moves with rigid part " +
+                             std::to_string(r.pidl) + " (*CONSTRAINED_RIGID_BODIES at " +
+                             r.pos.file + ":" + std::to_string(r.pos.line) +
+                             "): prescribe the motion of the lead part");
+  }
   for (const auto& nrb : model.nodal_rigid_bodies) {
     RigidBody body;
     body.part = nrb.pid;
@@ -798,6 +823,60 @@ Setup build_setup(const model::Model& model) {
     unique_sorted(body.nodes);
     constrain(body, nrb.cmo, nrb.con1, nrb.con2);
     s.rigid_bodies.push_back(std::move(body));
+  }
+  // Spot welds: each weld's nodes move together; welds that share a node are one body.
+  if (!model.welds.empty()) {
+    std::vector<Index> parent(mesh.num_nodes());
+    for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<Index>(i);
+    auto root = [&](Index i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    std::vector<char> welded(mesh.num_nodes(), 0);
+    for (const auto& w : model.welds) {
+      const std::vector<Index> nodes = w.nsid ? node_set(model, s, w.nsid, w.pos, "NSID") : [&] {
+        std::vector<Index> v;
+        for (const model::Id id : w.nodes) v.push_back(node_of(s, id, w.pos, "N1"));
+        return v;
+      }();
+      for (const Index i : nodes) {
+        welded[i] = 1;
+        const Index a = root(nodes.front()), b = root(i);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+    std::map<Index, std::size_t> body_of_root;
+    for (std::size_t i = 0; i < welded.size(); ++i) {
+      if (!welded[i]) continue;
+      const Index r = root(static_cast<Index>(i));
+      auto [it, inserted] = body_of_root.emplace(r, s.rigid_bodies.size());
+      if (inserted) {
+        RigidBody body;
+        body.weld = true;
+        s.rigid_bodies.push_back(std::move(body));
+      }
+      s.rigid_bodies[it->second].nodes.push_back(static_cast<std::int32_t>(i));
+    }
+  }
+  // A node moves with one body.
+  {
+    std::vector<int> owner(mesh.num_nodes(), -1);
+    for (std::size_t b = 0; b < s.rigid_bodies.size(); ++b)
+      for (const auto i : s.rigid_bodies[b].nodes) {
+        if (owner[i] >= 0 && owner[i] != static_cast<int>(b)) {
+          auto name = [&](const RigidBody& r) {
+            return r.weld ? std::string("a spot weld")
+                          : (model.parts.contains(r.part) ? "rigid part " : "nodal rigid body ") +
+                                std::to_string(r.part);
+          };
+          throw InputError(model.deck_file + ": error: node " + std::to_string(mesh.node_id[i]) +
+                           " moves with " + name(s.rigid_bodies[owner[i]]) + " and with " +
+                           name(s.rigid_bodies[b]) +
+                           ": a node belongs to one rigid body (merge rigid parts with "
+                           "*CONSTRAINED_RIGID_BODIES)");
+        }
+        owner[i] = static_cast<int>(b);
+      }
   }
   for (auto& body : s.rigid_bodies)
     for (const auto& pm : model.prescribed) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 using namespace crumple;
+using crumple::InputError;
 
 namespace {
 
@@ -311,4 +312,72 @@ TEST(NodalRigidBody, SpcAndPrescribedMotionAndExtraNodes) {
     const auto& e = s.state().energy;
     EXPECT_LT(std::abs(e.total() - e.initial - e.external_work) / e.initial, 1e-4);
   }
+}
+
+TEST(SpotWeld, WeldsLinkTwoBarsAndMatchANodalRigidBody) {
+  // Four *CONSTRAINED_SPOTWELD between A's top and B's bottom nodes, each a rigid link of two
+  // nodes; A's bottom slowed to rest: the links keep their lengths (to round-off), B follows,
+  // the balance books the work. A *CONSTRAINED_GENERALIZED_WELD_SPOT of the eight nodes is one
+  // body, the same as a *CONSTRAINED_NODAL_RIGID_BODY of them: bit for bit.
+  const std::string slow = "*INITIAL_VELOCITY\n0\n0,0,1000.0\n*SET_NODE_LIST\n6\n1,2,3,4\n"
+                           "*DEFINE_CURVE\n1\n0,1000.0\n2.0e-5,0.0\n"
+                           "*BOUNDARY_PRESCRIBED_MOTION_SET\n6,3,0,1\n";
+  const std::string welds = "*CONSTRAINED_SPOTWELD\n13,101\n14,102\n15,103\n16,104\n";
+  solver::Solver s(io::read_deck_string(two_bars(welds + slow, "2.0e-5"), "welds.k"), {});
+  EXPECT_EQ(s.setup().rigid_bodies.size(), 4u);
+  const auto& idx = s.setup().node_index;
+  auto gap = [&](model::Id a, model::Id b) {
+    const auto& n = s.state().nodes;
+    const auto i = idx.at(a), j = idx.at(b);
+    return std::hypot(n.x[i] - n.x[j], n.y[i] - n.y[j], n.z[i] - n.z[j]);
+  };
+  ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
+      << s.error_message();
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(gap(13 + k, 101 + k), 1.0, 1e-9);
+  const auto& e = s.state().energy;
+  EXPECT_LT(std::abs(e.total() - e.initial - e.external_work) / e.initial, 1e-4);
+  EXPECT_LT(s.state().nodes.vz[idx.at(116)], 900.0);
+
+  const std::string set = "*SET_NODE_LIST\n5\n13,14,15,16,101,102,103,104\n";
+  solver::Solver g(
+      io::read_deck_string(
+          two_bars(set + "*CONSTRAINED_GENERALIZED_WELD_SPOT\n1,5\n0\n" + slow, "2.0e-5"),
+          "weld_spot.k"),
+      {});
+  solver::Solver r(
+      io::read_deck_string(
+          two_bars(set + "*CONSTRAINED_NODAL_RIGID_BODY\n50,0,5\n" + slow, "2.0e-5"), "nrb.k"),
+      {});
+  ASSERT_EQ(g.run([](const solver::Solver&, bool) {}), solver::Termination::Normal);
+  ASSERT_EQ(r.run([](const solver::Solver&, bool) {}), solver::Termination::Normal);
+  EXPECT_TRUE(g.state().nodes == r.state().nodes);
+  // Welds sharing a node are one body; failure is refused.
+  solver::Solver m(
+      io::read_deck_string(two_bars("*CONSTRAINED_SPOTWELD\n13,101\n101,14\n"), "shared.k"), {});
+  ASSERT_EQ(m.setup().rigid_bodies.size(), 1u);
+  EXPECT_EQ(m.setup().rigid_bodies[0].nodes.size(), 3u);
+  EXPECT_THROW(io::read_deck_string(two_bars("*CONSTRAINED_SPOTWELD\n13,101,100.0\n"), "f.k"),
+               InputError);
+}
+
+TEST(RigidBody, MergedRigidPartsMoveAsOne) {
+  // *CONSTRAINED_RIGID_BODIES 1 2: both bars rigid, B joins A's body; a prescribed velocity of
+  // A moves B's nodes with it (one body: its mass is both bars'). A motion prescribed on B is
+  // an error naming the merge.
+  std::string d = two_bars("*MAT_RIGID\n2,7.85e-9,2.0e5,0.3\n*CONSTRAINED_RIGID_BODIES\n1,2\n"
+                           "*CONTROL_TIMESTEP\n1e-7\n"
+                           "*DEFINE_CURVE\n1\n0,-500.0\n1,-500.0\n"
+                           "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n1,3,0,1\n");
+  for (const std::string part : {"*PART\nA\n1,1,1", "*PART\nB\n2,1,1"})
+    d.replace(d.find(part), part.size(), part.substr(0, part.size() - 1) + "2");
+  solver::Solver s(io::read_deck_string(d, "merged.k"), {});
+  ASSERT_EQ(s.setup().rigid_bodies.size(), 1u);
+  ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal);
+  EXPECT_NEAR(s.rigid_bodies().at(0).mass(), 6.0 * 7.85e-9, 1e-20);
+  const auto i = s.setup().node_index.at(116);
+  EXPECT_NEAR(s.state().nodes.vz[i], -500.0, 1e-9);
+  std::string bad = d;
+  const std::string on_a = "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n1,3";
+  bad.replace(bad.find(on_a), on_a.size(), "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n2,3");
+  EXPECT_THROW(solver::Solver(io::read_deck_string(bad, "bad.k"), {}), InputError);
 }

@@ -62,6 +62,79 @@ void read_constrained_extra_nodes(ReadContext& ctx, const Block& block) {
   }
 }
 
+/// Cards `N1 N2 SN SS N M TF EP` (with _ID, `WID` before them): the two nodes move as one
+/// rigid body. Failure (SN, SS, TF, EP) is refused: a weld that never fails is what is run.
+void read_constrained_spotweld(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef id_card[] = {{"WID"}};
+  static constexpr FieldDef layout[] = {{"N1"}, {"N2"}, {"SN"}, {"SS"},
+                                        {"N"},  {"M"},  {"TF"}, {"EP"}};
+  for (CardStream cards(block); cards.more();) {
+    if (block.has_option("ID")) cards.next(id_card).id("WID");
+    const Card c = cards.next(layout);
+    model::Weld w;
+    w.nodes = {c.positive_id("N1"), c.positive_id("N2")};
+    if (w.nodes[0] == w.nodes[1]) throw c.error("N2", "a spot weld joins two distinct nodes");
+    c.require_zero("SN", "failure at a normal force");
+    c.require_zero("SS", "failure at a shear force");
+    for (const char* f : {"TF", "EP"})
+      if (const double v = c.real(f); v != 0 && v < 1e20)
+        throw c.unsupported(f, c.text(f) + " (spot weld failure)");
+    c.real("N");
+    c.real("M");
+    w.keyword = "*CONSTRAINED_SPOTWELD";
+    w.pos = c.pos();
+    ctx.model.welds.push_back(std::move(w));
+  }
+}
+
+/// _SPOT: card 1 `WID NSID CID FILTER WINDOW NPRT`, card 2 `TFAIL EPSF SN SS N M`: the set's
+/// nodes move as one rigid body; failure (TFAIL, EPSF, SN, SS) and a local system are refused.
+void read_constrained_generalized_weld(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef card1[] = {{"WID"},    {"NSID"},   {"CID"},
+                                       {"FILTER"}, {"WINDOW"}, {"NPRT"}};
+  static constexpr FieldDef card2[] = {{"TFAIL"}, {"EPSF"}, {"SN"}, {"SS"}, {"N"}, {"M"}};
+  if (!block.has_option("SPOT"))
+    throw InputError(block.pos, "",
+                     "unsupported keyword " + block.name + " (only the _SPOT weld is supported)");
+  for (CardStream cards(block); cards.more();) {
+    const Card c = cards.next(card1);
+    model::Weld w;
+    w.nsid = c.positive_id("NSID");
+    c.require_zero("CID", "local coordinate system");
+    c.integer("FILTER");
+    c.real("WINDOW");
+    c.integer("NPRT");
+    const Card f = cards.next(card2);
+    for (const char* field : {"TFAIL", "EPSF"})
+      if (const double v = f.real(field); v != 0 && v < 1e20)
+        throw f.unsupported(field, f.text(field) + " (weld failure)");
+    f.require_zero("SN", "failure at a normal force");
+    f.require_zero("SS", "failure at a shear force");
+    f.real("N");
+    f.real("M");
+    w.keyword = "*CONSTRAINED_GENERALIZED_WELD_SPOT";
+    w.pos = c.pos();
+    ctx.model.welds.push_back(std::move(w));
+  }
+}
+
+/// Cards `PIDL PIDC IFLAG`: rigid part PIDC joins the body of rigid part PIDL. IFLAG 1 (update
+/// the lead's inertia from *PART_INERTIA) has no meaning here: the body's mass and inertia
+/// always come from all its nodes.
+void read_constrained_rigid_bodies(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef layout[] = {{"PIDL"}, {"PIDC"}, {"IFLAG"}};
+  for (CardStream cards(block); cards.more();) {
+    const Card c = cards.next(layout);
+    model::RigidBodyMerge r;
+    r.pidl = c.positive_id("PIDL");
+    r.pidc = c.positive_id("PIDC");
+    if (r.pidl == r.pidc) throw c.error("PIDC", "a rigid body cannot be merged with itself");
+    c.integer("IFLAG");
+    r.pos = c.pos();
+    ctx.model.rigid_body_merges.push_back(std::move(r));
+  }
+}
+
 /// Cards `EID NID MASS PID` (I8, I8, E16, I8).
 void read_element_mass(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef layout[] = {{"EID", 8}, {"NID", 8}, {"MASS", 16}, {"PID", 8}};

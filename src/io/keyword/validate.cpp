@@ -352,6 +352,24 @@ private:
           "nodal rigid body " + std::to_string(b.pid) + " (*CONSTRAINED_NODAL_RIGID_BODY)";
       for (Id n : m_.node_sets.at(b.nsid).nodes) add(n, body, b.pos, of("NSID", kw));
     }
+    // Welds sharing a node are one body: they share one name here.
+    for (const model::Weld& w : m_.welds) {
+      const std::string field = of(w.nsid ? "NSID" : "N1", w.keyword);
+      std::vector<Id> nodes = w.nodes;
+      if (w.nsid) {
+        node_set_exists(w.nsid, w.pos, field);
+        nodes = m_.node_sets.at(w.nsid).nodes;
+      }
+      for (Id n : nodes) {
+        node_exists(n, w.pos, field);
+        add(n, "a spot weld", w.pos, field);
+      }
+    }
+    for (const model::RigidBodyMerge& r : m_.rigid_body_merges)
+      for (const auto& [id, field] : {std::pair{r.pidl, "PIDL"}, std::pair{r.pidc, "PIDC"}})
+        if (!is_rigid_part(id))
+          throw InputError(r.pos, of(field, "*CONSTRAINED_RIGID_BODIES"),
+                           "part " + std::to_string(id) + " is not a *MAT_RIGID part");
     return rigid;
   }
 
