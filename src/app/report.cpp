@@ -125,15 +125,50 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
   print_shell_parts(out, model, mesh);
 
   fmt::print(out, "\nMaterials\n");
-  for (const auto& [id, m] : model.materials)
-    fmt::print(out, "  {:>6} {:<36} RO {:g}  E {:g}  PR {:g}{}{}{}\n", id, m.keyword, m.ro, m.e,
-               m.pr,
-               m.kind == model::MaterialKind::Elastic ? ""
-               : m.kind == model::MaterialKind::PowerLawPlasticity
-                   ? fmt::format("  K {:g}  N {:g}", m.k, m.n)
-                   : fmt::format("  SIGY {:g}", m.sigy),
+  using MK = model::MaterialKind;
+  for (const auto& [id, m] : model.materials) {
+    std::string what;
+    if (m.kind == MK::SpringElastic)
+      what = fmt::format("K {:g}", m.k);
+    else if (m.kind == MK::DamperViscous)
+      what = fmt::format("DC {:g}", m.dc);
+    else if (m.kind == MK::SpringNonlinearElastic)
+      what = fmt::format("LCD {}", m.lcd);
+    else if (m.kind == MK::Null)
+      what = fmt::format("RO {:g}  PC {:g}  MU {:g}{}{} (pressure from the part's *EOS)", m.ro,
+                         m.pc, m.viscosity, m.terod > 0 ? fmt::format("  TEROD {:g}", m.terod) : "",
+                         m.cerod > 0 ? fmt::format("  CEROD {:g}", m.cerod) : "");
+    else
+      what =
+          fmt::format("RO {:g}  E {:g}  PR {:g}{}", m.ro, m.e, m.pr,
+                      m.kind == MK::Elastic || m.kind == MK::Rigid ? ""
+                      : m.kind == MK::PowerLawPlasticity ? fmt::format("  K {:g}  N {:g}", m.k, m.n)
+                                                         : fmt::format("  SIGY {:g}", m.sigy));
+    std::string erosion;
+    if (const auto a = model.add_erosion.find(id); a != model.add_erosion.end()) {
+      const auto& e = a->second;
+      for (const auto& [name, v] :
+           {std::pair{"MXPRES", e.mxpres}, std::pair{"MNPRES", e.mnpres},
+            std::pair{"SIGP1", e.sigp1}, std::pair{"SIGVM", e.sigvm}, std::pair{"EFFEPS", e.effeps},
+            std::pair{"MXEPS", e.mxeps}, std::pair{"MNEPS", e.mneps}, std::pair{"VOLEPS", e.voleps},
+            std::pair{"EPSSH", e.epssh}})
+        if (v != 0) erosion += fmt::format(" {} {:g}", name, v);
+      erosion = fmt::format("  *MAT_ADD_EROSION:{} (NCS {})", erosion, e.ncs);
+    }
+    fmt::print(out, "  {:>6} {:<36} {}{}{}{}\n", id, m.keyword, what,
                m.fail > 0.0 ? fmt::format("  fails at plastic strain {:g}", m.fail) : "",
-               m.tdel > 0.0 ? fmt::format("  deleted below step {:g}", m.tdel) : "");
+               m.tdel > 0.0 ? fmt::format("  deleted below step {:g}", m.tdel) : "", erosion);
+  }
+  for (const auto& [id, e] : model.eos)
+    fmt::print(out, "  EOS {:>2} {:<36} {}\n", id, e.keyword,
+               e.tabulated
+                   ? fmt::format("GAMA {:g}  E0 {:g}  V0 {:g}, {} points", e.gamma, e.e0, e.v0,
+                                 e.ev.size())
+                   : fmt::format("C0-C6 {:g} {:g} {:g} {:g} {:g} {:g} {:g}  E0 {:g}  V0 {:g}",
+                                 e.c[0], e.c[1], e.c[2], e.c[3], e.c[4], e.c[5], e.c[6], e.e0,
+                                 e.v0));
+  if (model.timestep.erode == 1)
+    fmt::print(out, "  ERODE 1: solids whose step falls below DTMIN times the first are deleted\n");
 
   fmt::print(out, "\nInitial kinetic energy  {:.6g}\n", s.state().energy.kinetic);
   const auto& g = s.governing();

@@ -3,6 +3,7 @@
 /// (xx, yy, zz, xy, yz, zx). Plain aggregates, no heap. Products are summed with explicit fused
 /// multiply-adds: the build forbids the compiler's own contraction, so the rounding is the
 /// source's on every machine and in every (scalar or vector) path.
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -94,6 +95,29 @@ inline Mat3 inverse(const Mat3& a) {
   r[2][1] = (a[0][1] * a[2][0] - a[0][0] * a[2][1]) / d;
   r[2][2] = (a[0][0] * a[1][1] - a[0][1] * a[1][0]) / d;
   return r;
+}
+
+/// Eigenvalues of the symmetric 3x3 matrix (a00 a11 a22 a01 a12 a02), ascending, in closed form
+/// (the trigonometric solution of the characteristic cubic).
+inline void symmetric3_eigenvalues(double a00, double a11, double a22, double a01, double a12,
+                                   double a02, double (&out)[3]) {
+  const double p1 = a01 * a01 + a12 * a12 + a02 * a02;
+  const double q = (a00 + a11 + a22) / 3.0;
+  const double p2 = (a00 - q) * (a00 - q) + (a11 - q) * (a11 - q) + (a22 - q) * (a22 - q) + 2 * p1;
+  if (p2 <= 1e-30 * q * q || p2 == 0.0) {
+    out[0] = out[1] = out[2] = q;
+    return;
+  }
+  const double p = std::sqrt(p2 / 6.0);
+  const double b00 = (a00 - q) / p, b11 = (a11 - q) / p, b22 = (a22 - q) / p;
+  const double b01 = a01 / p, b12 = a12 / p, b02 = a02 / p;
+  const double det =
+      b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02);
+  const double r = std::clamp(0.5 * det, -1.0, 1.0);
+  const double phi = std::acos(r) / 3.0;
+  out[2] = q + 2.0 * p * std::cos(phi);
+  out[0] = q + 2.0 * p * std::cos(phi + 2.0943951023931957);
+  out[1] = 3.0 * q - out[0] - out[2];
 }
 
 } // namespace crumple

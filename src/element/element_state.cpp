@@ -102,7 +102,9 @@ ElementState make_element_state(ElementType t, const material::Law& law,
     for (std::size_t e = 0; e < count && e < thickness.size(); ++e)
       s.thickness.at(e, 0) = thickness[e];
   }
-  if (material::can_fail(law)) s.failed = BatchedArray(count, 1);
+  if (material::can_fail(law) || controls.erosion.any() ||
+      (controls.erode && t != ElementType::Shell4))
+    s.failed = BatchedArray(count, 1);
   return s;
 }
 
@@ -118,6 +120,29 @@ void ElementReduction::merge(const ElementReduction& o) {
     bad_element = o.bad_element;
     bad_volume = o.bad_volume;
   }
+}
+
+int ErosionCriteria::met(const Sym6& s, double eps_p, const double (&eps)[3], double j) const {
+  const double p = -(s[0] + s[1] + s[2]) / 3.0;
+  double sig[3];
+  symmetric3_eigenvalues(s[0], s[1], s[2], s[3], s[4], s[5], sig);
+  const double dxx = s[0] + p, dyy = s[1] + p, dzz = s[2] + p;
+  const double vm = std::sqrt(
+      1.5 * (dxx * dxx + dyy * dyy + dzz * dzz + 2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5])));
+  int n = 0;
+  if (!(mxpres != 0 || mnpres != 0 || sigp1 != 0 || sigvm != 0 || effeps != 0 || mxeps != 0 ||
+        mneps != 0 || voleps != 0 || epssh != 0))
+    return 0; // only TEROD / CEROD: never by count
+  n += mxpres != 0 && p >= mxpres;
+  n += mnpres != 0 && p <= mnpres;
+  n += sigp1 != 0 && sig[2] >= sigp1;
+  n += sigvm != 0 && vm >= sigvm;
+  n += effeps != 0 && eps_p >= effeps;
+  n += mxeps != 0 && eps[2] >= mxeps;
+  n += mneps != 0 && eps[0] <= mneps;
+  n += voleps != 0 && j - 1.0 >= voleps;
+  n += epssh != 0 && 0.5 * (eps[2] - eps[0]) >= epssh;
+  return n;
 }
 
 } // namespace crumple::element

@@ -27,11 +27,39 @@ struct HourglassControl {
 };
 
 /// Controls of a solid element kernel.
+/// *MAT_ADD_EROSION criteria of a solid part (0: not used). A point fails when NCS of them
+/// hold: pressure p = -tr(sigma)/3 >= MXPRES or <= MNPRES, max principal stress >= SIGP1,
+/// von Mises stress >= SIGVM, effective plastic strain >= EFFEPS, principal logarithmic strains
+/// of the deformation gradient at the element centre >= MXEPS or <= MNEPS, volumetric strain
+/// J - 1 >= VOLEPS, shear strain (eps_1 - eps_3)/2 >= EPSSH.
+struct ErosionCriteria {
+  double mxpres = 0, mnpres = 0, sigp1 = 0, sigvm = 0, effeps = 0;
+  double mxeps = 0, mneps = 0, voleps = 0, epssh = 0;
+  int ncs = 1;
+  /// *MAT_NULL TEROD, CEROD: deleted when the volume ratio J exceeds TEROD or falls below
+  /// CEROD, whatever NCS.
+  double terod = 0, cerod = 0;
+  bool any() const {
+    return mxpres != 0 || mnpres != 0 || sigp1 != 0 || sigvm != 0 || effeps != 0 || strains();
+  }
+  bool strains() const {
+    return mxeps != 0 || mneps != 0 || voleps != 0 || epssh != 0 || terod != 0 || cerod != 0;
+  }
+  /// How many criteria the point's stress, plastic strain and principal log strains
+  /// (ascending; J the volume ratio) meet.
+  int met(const Sym6& stress, double eps_p, const double (&eps)[3], double j) const;
+};
+
 struct SolidControls {
   HourglassControl hourglass;
+  ErosionCriteria erosion;
   double q1 = 1.5, q2 = 0.06; ///< bulk viscosity (quadratic, linear)
   /// Some hexahedron of the block has repeated nodes (each element is then looked at).
   bool degenerate = false;
+  /// *CONTROL_TIMESTEP ERODE 1: an element whose stable step falls below erode_step is deleted
+  /// (the solver sets the step once the first one is known).
+  bool erode = false;
+  double erode_step = 0.0;
 };
 
 /// Rule of the integration points through a shell's thickness (*CONTROL_SHELL INTGRD).
@@ -100,6 +128,7 @@ struct NodalFields {
   const double *x, *y, *z;
   const double *vx, *vy, *vz;
   const double *wx = nullptr, *wy = nullptr, *wz = nullptr; ///< angular velocities (shells)
+  const double *x0 = nullptr, *y0 = nullptr, *z0 = nullptr; ///< reference positions
 };
 
 } // namespace crumple::element

@@ -13,9 +13,9 @@
 namespace crumple::element {
 
 enum class ElementType {
-  Hex8,   ///< one-point hexahedron (solid ELFORM 1)
-  Shell4, ///< Belytschko-Lin-Tsay quadrilateral shell, triangles as N3 = N4 (shell ELFORM 2)
-  Tet4,   ///< constant-strain four-node tetrahedron (solid ELFORM 10)
+  Hex8,      ///< one-point hexahedron (solid ELFORM 1)
+  Shell4,    ///< Belytschko-Lin-Tsay quadrilateral shell, triangles as N3 = N4 (shell ELFORM 2)
+  Tet4,      ///< constant-strain four-node tetrahedron (solid ELFORM 10)
   Discrete2, ///< two-node axial spring or damper (*ELEMENT_DISCRETE)
 };
 

@@ -37,6 +37,8 @@ struct BatchKinematics {
   /// nodes over the first half step, V dt sigma^n : D / 2: what an element deleted in this
   /// step (whose force at t^{n+1} is never applied) gives back.
   double unapplied[kLanes];
+  /// The law's current sound speed where it reports one (equations of state), else 0.
+  double sound[kLanes];
 };
 
 template <class Law>
@@ -132,9 +134,26 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
     // Objective stress update: sigma_rot = R sigma^n R^T (and the law's tensor variables), then
     // the law's batched update to sigma^{n+1}; dE = V dt sigma^{n+1/2} : D.
     double* stress = st.stress.batch(bt);
-    if (dt > 0.0)
-      update_solid_points(law, lanes, dt, {k.d, k.w, k.vol_mid, k.ok, k.unapplied}, st, bt, failed,
-                          fail, plastic, red);
+    std::fill(k.sound, k.sound + kLanes, 0.0);
+    if (dt > 0.0) {
+      update_solid_points(law, lanes, dt, {k.d, k.w, k.vol_mid, k.ok, k.unapplied, k.sound}, st, bt,
+                          failed, fail, plastic, red);
+      // *MAT_ADD_EROSION, with the strains of the mean deformation gradient.
+      if (failed && controls.erosion.any())
+        apply_erosion_criteria(controls.erosion, lanes, stress, st.material.batch(bt), plastic,
+                               k.ok, failed, k.unapplied, red,
+                               [&](int l, double(&eps)[3], double& j) {
+                                 const std::int32_t* cn = &conn[8 * (e0 + l)];
+                                 double x0[8][3], b0[8][3];
+                                 for (int a = 0; a < 8; ++a) {
+                                   x0[a][0] = n.x0[cn[a]];
+                                   x0[a][1] = n.y0[cn[a]];
+                                   x0[a][2] = n.z0[cn[a]];
+                                 }
+                                 const double v0 = hex8_volume_derivatives(x0, b0);
+                                 mean_log_strains(k.x[l], b0, v0, eps, j);
+                               });
+    }
 
     for (int l = 0; l < lanes; ++l) {
       const std::size_t e = e0 + l;
@@ -151,17 +170,23 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
 
       // Bulk viscosity (added to the pressure in compression): q = rho L (Q1 L trD^2 - Q2 c trD).
       const double length = vol / hex8_max_face_area(x);
+      // The law's current sound speed where it has one (an EOS), else the block's.
+      const double c_l = k.sound[l] > 0.0 ? k.sound[l] : c;
       double q = 0.0, q_speed = 0.0;
       if (tr_d < 0.0) {
-        q = rho * length * (controls.q1 * length * tr_d * tr_d - controls.q2 * c * tr_d);
-        q_speed = controls.q2 * c + controls.q1 * length * (-tr_d);
+        q = rho * length * (controls.q1 * length * tr_d * tr_d - controls.q2 * c_l * tr_d);
+        q_speed = controls.q2 * c_l + controls.q1 * length * (-tr_d);
       }
 
       // Stable step dt_e = L / (Q + sqrt(Q^2 + c^2)), c the element's bounding speed; below
       // TDEL the element is deleted instead (its force at t^{n+1}, viscous pressure included,
       // never acts).
-      const double dt_e = length / (q_speed + std::sqrt(q_speed * q_speed + c_step * c_step));
-      if (failed && dt_e < tdel) {
+      // A state-dependent stiffness (an EOS) bounds the step with its current speed, with the
+      // element's factor over sqrt(K / rho) (sqrt 3, the uniform dilatation mode); bulk
+      // viscosity and hourglass control take that speed too.
+      const double c_e = k.sound[l] > 0.0 ? std::sqrt(3.0) * k.sound[l] : c_step;
+      const double dt_e = length / (q_speed + std::sqrt(q_speed * q_speed + c_e * c_e));
+      if (failed && dt_e < std::max(tdel, controls.erode_step)) {
         failed[l] = 1.0;
         ++red.failed;
         if (dt > 0.0) red.d_internal -= k.unapplied[l];
@@ -207,7 +232,7 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
         if (!stiffness) {
           // Viscous (IHQ 1-3): f = -a_h qdot gamma, a_h = QH rho c V^(2/3) / 4 (LS-DYNA theory
           // manual, section 3.2).
-          const double ah = 0.25 * qh * rho * c * cube_root(vol * vol);
+          const double ah = 0.25 * qh * rho * c_l * cube_root(vol * vol);
           for (int i = 0; i < 3; ++i)
             for (int m = 0; m < 4; ++m) {
               hq[i][m] = ah * qdot[i][m];
@@ -216,7 +241,8 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
         } else {
           // Stiffness (IHQ 4-5): q += dt qdot, f = -k_h q gamma with k_h = QH (K + 4G/3)
           // V^(1/3)/4, the elastic counterpart of the viscous coefficient (a_h c / L).
-          const double kh = 0.25 * qh * modulus * cube_root(vol);
+          const double kh =
+              0.25 * qh * (k.sound[l] > 0.0 ? rho * c_l * c_l : modulus) * cube_root(vol);
           double* hg = st.hourglass.batch(bt);
           for (int i = 0; i < 3; ++i)
             for (int m = 0; m < 4; ++m) {

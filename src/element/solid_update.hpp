@@ -17,6 +17,7 @@ struct SolidPointBatch {
   const double* vol_mid;
   bool* ok;
   double* unapplied;
+  double* sound_speed = nullptr; ///< out: per lane, for laws with a state-dependent stiffness
 };
 
 /// Updates stress and state of batch bt (lanes in use: `lanes`) over dt > 0; elements whose
@@ -58,6 +59,7 @@ void update_solid_points(const Law& law, int lanes, double dt, const SolidPointB
   pb.stress = s_new;
   pb.state_n = sv_n;
   pb.state = state;
+  pb.sound_speed = k.sound_speed;
   law.update(pb);
   for (int l = 0; l < lanes; ++l) {
     if (!k.ok[l]) continue;
@@ -84,6 +86,56 @@ void update_solid_points(const Law& law, int lanes, double dt, const SolidPointB
         k.ok[l] = false;
         red.d_internal -= k.unapplied[l];
       }
+}
+
+/// Principal logarithmic strains (ascending) and volume ratio J of the element's mean
+/// deformation gradient F = (1 / V0) sum_a x_a (x) b0_a, b0 the volume derivatives at the
+/// reference positions (exact mean of F over the element).
+template <int N>
+void mean_log_strains(const double (&x)[N][3], const double (&b0)[N][3], double v0,
+                      double (&eps)[3], double& j) {
+  Mat3 f{};
+  for (int a = 0; a < N; ++a)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) f[r][c] += x[a][r] * b0[a][c] / v0;
+  j = det(f);
+  double cm[6] = {0, 0, 0, 0, 0, 0}; // C = F^T F
+  for (int r = 0; r < 3; ++r) {
+    cm[0] += f[r][0] * f[r][0];
+    cm[1] += f[r][1] * f[r][1];
+    cm[2] += f[r][2] * f[r][2];
+    cm[3] += f[r][0] * f[r][1];
+    cm[4] += f[r][1] * f[r][2];
+    cm[5] += f[r][0] * f[r][2];
+  }
+  double lam[3];
+  symmetric3_eigenvalues(cm[0], cm[1], cm[2], cm[3], cm[4], cm[5], lam);
+  for (int k = 0; k < 3; ++k) eps[k] = 0.5 * std::log(std::max(lam[k], 1e-300));
+}
+
+/// *MAT_ADD_EROSION: the lanes of batch bt still in the model whose point meets `criteria`
+/// are deleted now, as at the plastic failure strain. `geometry(l, eps, j)` gives lane l's
+/// principal log strains and volume ratio (called only when the criteria need strains).
+template <class Geometry>
+void apply_erosion_criteria(const ErosionCriteria& criteria, int lanes, const double* stress,
+                            const double* state, int plastic, bool* ok, double* failed,
+                            const double* unapplied, ElementReduction& red,
+                            const Geometry& geometry) {
+  for (int l = 0; l < lanes; ++l) {
+    if (!ok[l]) continue;
+    Sym6 s;
+    for (int q = 0; q < 6; ++q) s[q] = stress[q * kLanes + l];
+    const double eps_p = plastic >= 0 ? state[plastic * kLanes + l] : 0.0;
+    double eps[3] = {0, 0, 0}, j = 1.0;
+    if (criteria.strains()) geometry(l, eps, j);
+    const bool volume =
+        (criteria.terod > 0 && j > criteria.terod) || (criteria.cerod > 0 && j < criteria.cerod);
+    if (!volume && criteria.met(s, eps_p, eps, j) < criteria.ncs) continue;
+    failed[l] = 1.0;
+    ++red.failed;
+    ok[l] = false;
+    red.d_internal -= unapplied[l];
+  }
 }
 
 } // namespace crumple::element

@@ -2,6 +2,8 @@
 /// Geometry of the four-node tetrahedron (solid ELFORM 10): linear shape functions, so the
 /// strain is constant and there are no hourglass modes. Node order as LS-DYNA's: N1-N2-N3
 /// counter-clockwise seen from N4 (positive volume).
+#include "core/tensor.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -32,22 +34,6 @@ inline double tet4_volume(const double x[4][3]) {
   return tet4_volume_derivatives(x, b);
 }
 
-/// Largest eigenvalue of the symmetric 3x3 matrix (a00 a11 a22 a01 a12 a02), closed form.
-inline double symmetric3_max_eigenvalue(double a00, double a11, double a22, double a01, double a12,
-                                        double a02) {
-  const double p1 = a01 * a01 + a12 * a12 + a02 * a02;
-  const double q = (a00 + a11 + a22) / 3.0;
-  const double p2 = (a00 - q) * (a00 - q) + (a11 - q) * (a11 - q) + (a22 - q) * (a22 - q) + 2 * p1;
-  if (p2 <= 1e-30 * q * q) return q;
-  const double p = std::sqrt(p2 / 6.0);
-  const double b00 = (a00 - q) / p, b11 = (a11 - q) / p, b22 = (a22 - q) / p;
-  const double b01 = a01 / p, b12 = a12 / p, b02 = a02 / p;
-  const double det =
-      b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02);
-  const double r = std::clamp(0.5 * det, -1.0, 1.0);
-  return q + 2.0 * p * std::cos(std::acos(r) / 3.0);
-}
-
 /// The length that sets a free tetrahedron's highest frequency under row-sum lumped mass:
 /// omega_max^2 = (4 / rho) lambda_max(C) lambda_max(S), S = sum_a grad N_a grad N_a^T, exact
 /// for the regular tetrahedron (and an upper bound otherwise), so omega_max = 2 c / L with
@@ -62,7 +48,9 @@ inline double tet4_step_length(const double b[4][3], double vol) {
     s[4] += b[a][1] * b[a][2];
     s[5] += b[a][0] * b[a][2];
   }
-  const double lmax = symmetric3_max_eigenvalue(s[0], s[1], s[2], s[3], s[4], s[5]);
+  double eig[3];
+  symmetric3_eigenvalues(s[0], s[1], s[2], s[3], s[4], s[5], eig);
+  const double lmax = eig[2];
   return vol / std::sqrt(lmax); // b = V grad N: lambda(S) = lambda(b b^T) / V^2
 }
 

@@ -21,6 +21,8 @@ struct TetKinematics {
   double vol[kLanes], vol_mid[kLanes];
   bool ok[kLanes];
   double unapplied[kLanes];
+  /// The law's current sound speed where it reports one (equations of state), else 0.
+  double sound[kLanes];
 };
 
 template <class Law>
@@ -90,9 +92,32 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
     }
 
     double* stress = st.stress.batch(bt);
-    if (dt > 0.0)
-      update_solid_points(law, lanes, dt, {k.d, k.w, k.vol_mid, k.ok, k.unapplied}, st, bt, failed,
-                          fail, plastic, red);
+    std::fill(k.sound, k.sound + kLanes, 0.0);
+    if (dt > 0.0) {
+      update_solid_points(law, lanes, dt, {k.d, k.w, k.vol_mid, k.ok, k.unapplied, k.sound}, st, bt,
+                          failed, fail, plastic, red);
+      // *MAT_ADD_EROSION, with the strains of the mean deformation gradient.
+      if (failed && controls.erosion.any())
+        apply_erosion_criteria(controls.erosion, lanes, stress, st.material.batch(bt), plastic,
+                               k.ok, failed, k.unapplied, red,
+                               [&](int l, double(&eps)[3], double& j) {
+                                 const std::int32_t* cn = &conn[4 * (e0 + l)];
+                                 double x[4][3];
+                                 for (int a = 0; a < 4; ++a) {
+                                   x[a][0] = n.x[cn[a]];
+                                   x[a][1] = n.y[cn[a]];
+                                   x[a][2] = n.z[cn[a]];
+                                 }
+                                 double x0[4][3], b0[4][3];
+                                 for (int a = 0; a < 4; ++a) {
+                                   x0[a][0] = n.x0[cn[a]];
+                                   x0[a][1] = n.y0[cn[a]];
+                                   x0[a][2] = n.z0[cn[a]];
+                                 }
+                                 const double v0 = tet4_volume_derivatives(x0, b0);
+                                 mean_log_strains(x, b0, v0, eps, j);
+                               });
+    }
 
     for (int l = 0; l < lanes; ++l) {
       const std::size_t e = e0 + l;
@@ -106,13 +131,19 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
       const double tr_d = k.d[0][l] + k.d[1][l] + k.d[2][l];
       const double length = tet4_step_length(b, vol);
       // Bulk viscosity q = rho L (Q1 L trD^2 - Q2 c trD) in compression, as for the hex.
+      // The law's current sound speed where it has one (an EOS), else the block's.
+      const double c_l = k.sound[l] > 0.0 ? k.sound[l] : c;
       double q = 0.0, q_speed = 0.0;
       if (tr_d < 0.0) {
-        q = rho * length * (controls.q1 * length * tr_d * tr_d - controls.q2 * c * tr_d);
-        q_speed = controls.q2 * c + controls.q1 * length * (-tr_d);
+        q = rho * length * (controls.q1 * length * tr_d * tr_d - controls.q2 * c_l * tr_d);
+        q_speed = controls.q2 * c_l + controls.q1 * length * (-tr_d);
       }
-      const double dt_e = length / (q_speed + std::sqrt(q_speed * q_speed + c_step * c_step));
-      if (failed && dt_e < tdel) {
+      // A state-dependent stiffness (an EOS) bounds the step with its current speed, with the
+      // element's factor over sqrt(K / rho) (sqrt 3, the uniform dilatation mode); bulk
+      // viscosity and hourglass control take that speed too.
+      const double c_e = k.sound[l] > 0.0 ? std::sqrt(3.0) * k.sound[l] : c_step;
+      const double dt_e = length / (q_speed + std::sqrt(q_speed * q_speed + c_e * c_e));
+      if (failed && dt_e < std::max(tdel, controls.erode_step)) {
         failed[l] = 1.0;
         ++red.failed;
         if (dt > 0.0) red.d_internal -= k.unapplied[l];

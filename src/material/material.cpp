@@ -176,4 +176,70 @@ void rotate_hughes_winget(const Vec3& w, double dt, Sym6& s) {
   rotate(hughes_winget_rotation(w, dt), s);
 }
 
+void Eos::coefficients(double v, double& a, double& b) const {
+  if (kind == Kind::LinearPolynomial) {
+    const double mu = 1.0 / v - 1.0;
+    const double mu2 = mu > 0.0 ? mu * mu : 0.0; // C2, C6 act in compression only
+    a = c[0] + c[1] * mu + c[2] * mu2 + c[3] * mu * mu * mu;
+    b = c[4] + c[5] * mu + c[6] * mu2;
+    return;
+  }
+  // Tabulated in eps_V = ln V, descending; linear between points and beyond the ends.
+  const double x = std::log(v);
+  const std::size_t n = ev.size();
+  if (n == 1) {
+    a = ct[0];
+    b = gamma * tt[0];
+    return;
+  }
+  std::size_t k = 1;
+  while (k < n - 1 && x < ev[k]) ++k;
+  const double t = (x - ev[k - 1]) / (ev[k] - ev[k - 1]);
+  a = ct[k - 1] + t * (ct[k] - ct[k - 1]);
+  b = gamma * (tt[k - 1] + t * (tt[k] - tt[k - 1]));
+}
+
+double Eos::bulk(double v, double e) const {
+  // K = -dp/d(ln V), by a central difference of 1e-6 in ln V.
+  const double h = 1e-6;
+  double a1, b1, a2, b2;
+  coefficients(v * std::exp(h), a1, b1);
+  coefficients(v * std::exp(-h), a2, b2);
+  return std::max(0.0, -((a1 + b1 * e) - (a2 + b2 * e)) / (2.0 * h));
+}
+
+void NullEos::update(const PointBatch& b) const {
+  double* vol = b.state;
+  double* en = b.state + kLanes;
+  for (int l = 0; l < b.count; ++l) {
+    const double v_n = b.state_n[l], e_n = b.state_n[kLanes + l];
+    const double tr = b.d[0][l] + b.d[1][l] + b.d[2][l];
+    const double v = v_n * std::exp(tr * b.dt);
+    // Deviatoric: viscous, 2 MU D'; its work goes into E.
+    double dev[6];
+    for (int q = 0; q < 6; ++q) dev[q] = 2.0 * mu * (b.d[q][l] - (q < 3 ? tr / 3.0 : 0.0));
+    double w_dev = 0.0;
+    for (int q = 0; q < 6; ++q) w_dev += (q < 3 ? 1.0 : 2.0) * dev[q] * b.d[q][l];
+    const double v_mid = 0.5 * (v_n + v);
+    w_dev *= b.dt * v_mid;
+    // p_n from the rotated stress at t^n; p^{n+1} = a + b E^{n+1} with
+    // E^{n+1} = E^n - (p_n + p^{n+1}) dV / 2 + W_dev.
+    const double p_n = -(b.stress_n[0][l] + b.stress_n[1][l] + b.stress_n[2][l]) / 3.0;
+    const double dv = v - v_n;
+    double a, bb;
+    eos.coefficients(v, a, bb);
+    double e = (e_n - 0.5 * (p_n + a) * dv + w_dev) / (1.0 + 0.5 * bb * dv);
+    double p = a + bb * e;
+    if (p < pc) { // cut off: the energy takes the work of the cut-off pressure
+      p = pc;
+      e = e_n - 0.5 * (p_n + p) * dv + w_dev;
+    }
+    vol[l] = v;
+    en[l] = e;
+    if (b.sound_speed) b.sound_speed[l] = std::sqrt(eos.bulk(v, e) * v / elastic.rho);
+    for (int q = 0; q < 3; ++q) b.stress[q][l] = dev[q] - p;
+    for (int q = 3; q < 6; ++q) b.stress[q][l] = dev[q];
+  }
+}
+
 } // namespace crumple::material

@@ -10,6 +10,7 @@
 #include "core/tensor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <span>
 #include <string_view>
@@ -36,6 +37,9 @@ struct PointBatch {
   double (*stress)[kLanes] = nullptr;         ///< [6] out: sigma^{n+1}
   const double* state_n = nullptr;            ///< declared variables at t^n (tensors rotated)
   double* state = nullptr;                    ///< out: at t^{n+1}
+  /// out, optional: the point's current sound speed sqrt(K / rho) for laws whose stiffness
+  /// changes with the state (equations of state); left alone by the others.
+  double* sound_speed = nullptr;
 };
 
 /// History of one integration point in the per-point form.
@@ -84,7 +88,41 @@ struct J2Plasticity {
   void update(const PointBatch& b) const;
 };
 
-using Law = std::variant<Elastic, J2Plasticity>;
+/// An equation of state p(V, E), V = V/V0 the relative volume and E the internal energy per
+/// initial volume, linear in E: p = a(V) + b(V) E.
+struct Eos {
+  enum class Kind {
+    LinearPolynomial, ///< *EOS_LINEAR_POLYNOMIAL: C0 + C1 mu + C2 mu^2 + C3 mu^3 + (C4 + C5 mu +
+                      ///< C6 mu^2) E, mu = 1/V - 1; C2 mu^2 and C6 mu^2 dropped in tension
+    Tabulated         ///< *EOS_TABULATED: C(eps_V) + GAMMA T(eps_V) E, eps_V = ln V, linear
+                      ///< between the points and beyond the ends
+  };
+  Kind kind = Kind::LinearPolynomial;
+  double c[7] = {0, 0, 0, 0, 0, 0, 0};
+  double gamma = 0;
+  std::vector<double> ev, ct, tt; ///< the table, eps_V descending (tension to compression)
+  double e0 = 0, v0 = 1;          ///< initial energy per initial volume, initial V
+  /// a(V) and b(V) of p = a + b E.
+  void coefficients(double v, double& a, double& b) const;
+  /// Bulk modulus -dp/d(ln V) at V with energy E (>= 0).
+  double bulk(double v, double e) const;
+};
+
+/// *MAT_NULL with an equation of state: pressure from the EOS, cut off below PC; deviatoric
+/// stress 2 MU D' (MU the dynamic viscosity, none when 0). The internal energy is integrated with
+/// the pressure at the mid-step (implicit in E, exact for the linear-in-E forms).
+struct NullEos {
+  Elastic elastic; ///< rho, and the EOS's bulk modulus at V0 (stable step, hourglass, contact)
+  double pc = 0, mu = 0;
+  Eos eos;
+  /// relative_volume (V/V0 of the EOS, starting at V0), energy (per initial volume, from E0).
+  std::array<StateVariable, 2> variables{{{"relative_volume", 1.0}, {"energy", 0.0}}};
+  double wave_speed() const { return elastic.wave_speed(); }
+  std::span<const StateVariable> state_variables() const { return variables; }
+  void update(const PointBatch& b) const;
+};
+
+using Law = std::variant<Elastic, J2Plasticity, NullEos>;
 
 /// The law's elastic constants (rho, E, nu, K, G), for wave speeds, stable steps and contact
 /// stiffness.
@@ -94,9 +132,11 @@ inline const Elastic& elastic_constants(const Elastic& law) {
 inline const Elastic& elastic_constants(const J2Plasticity& law) {
   return law.elastic;
 }
+inline const Elastic& elastic_constants(const NullEos& law) {
+  return law.elastic;
+}
 inline const Elastic& elastic_constants(const Law& law) {
-  if (const auto* j = std::get_if<J2Plasticity>(&law)) return j->elastic;
-  return std::get<Elastic>(law);
+  return std::visit([](const auto& m) -> const Elastic& { return elastic_constants(m); }, law);
 }
 inline std::span<const StateVariable> state_variables(const Law& law) {
   return std::visit([](const auto& m) { return m.state_variables(); }, law);
@@ -109,6 +149,9 @@ inline double failure_strain(const Elastic&) {
 inline double failure_strain(const J2Plasticity& law) {
   return law.fail;
 }
+inline double failure_strain(const NullEos&) {
+  return 0.0;
+}
 inline double failure_strain(const Law& law) {
   return std::visit([](const auto& m) { return failure_strain(m); }, law);
 }
@@ -117,6 +160,9 @@ inline double deletion_step(const Elastic&) {
 }
 inline double deletion_step(const J2Plasticity& law) {
   return law.tdel;
+}
+inline double deletion_step(const NullEos&) {
+  return 0.0;
 }
 inline double deletion_step(const Law& law) {
   return std::visit([](const auto& m) { return deletion_step(m); }, law);
@@ -138,14 +184,7 @@ void plane_stress_update(const L& law, const Elastic& el, const PointBatch& b,
                          double (&d_zz)[kLanes]);
 
 inline double density(const Law& law) {
-  return std::visit(
-      [](const auto& m) -> double {
-        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, Elastic>)
-          return m.rho;
-        else
-          return m.elastic.rho;
-      },
-      law);
+  return std::visit([](const auto& m) -> double { return elastic_constants(m).rho; }, law);
 }
 
 /// Hughes-Winget incremental rotation R = (I - dt W/2)^-1 (I + dt W/2) applied as R s R^T.

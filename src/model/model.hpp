@@ -108,9 +108,10 @@ enum class MaterialKind {
   PiecewiseLinearPlasticity,
   PowerLawPlasticity,
   Rigid,
-  SpringElastic,         ///< *MAT_SPRING_ELASTIC (S01): K
-  DamperViscous,         ///< *MAT_DAMPER_VISCOUS (S02): DC
-  SpringNonlinearElastic ///< *MAT_SPRING_NONLINEAR_ELASTIC (S04): LCD
+  SpringElastic,          ///< *MAT_SPRING_ELASTIC (S01): K
+  DamperViscous,          ///< *MAT_DAMPER_VISCOUS (S02): DC
+  SpringNonlinearElastic, ///< *MAT_SPRING_NONLINEAR_ELASTIC (S04): LCD
+  Null                    ///< *MAT_NULL (009): pressure from the part's *EOS
 };
 
 /// The laws of discrete elements (no density, no modulus).
@@ -133,12 +134,37 @@ struct Material {
   double tdel = 0;     ///< MAT_024 TDEL: an element whose stable step falls below it is deleted
   double k = 0, n = 0; ///< MAT_018 strength coefficient and hardening exponent; S01: K
   double dc = 0;       ///< S02 damping constant
-  Id lcd = 0;          ///< S04 force-deflection curve
-  Id lcss = 0;         ///< MAT_024 yield-stress curve vs effective plastic strain
+  /// MAT_009: pressure cutoff PC (<= 0), dynamic viscosity MU, erosion at the relative volumes
+  /// TEROD (tension) and CEROD (compression), 0 not used.
+  double pc = 0, viscosity = 0, terod = 0, cerod = 0;
+  Id lcd = 0;                  ///< S04 force-deflection curve
+  Id lcss = 0;                 ///< MAT_024 yield-stress curve vs effective plastic strain
   std::vector<double> eps, es; ///< MAT_024 8-point table (only the given points)
   /// MAT_020 constraints: CMO (0 none, +1 global CON1/CON2 codes; others rejected),
   /// CON1 translations and CON2 rotations, codes 0-7 as *NODE TC.
   int cmo = 0, con1 = 0, con2 = 0;
+  SourcePos pos;
+};
+
+/// *EOS_LINEAR_POLYNOMIAL (C0-C6, E0, V0) and *EOS_TABULATED (GAMA, E0, V0, EV1-10, C1-10,
+/// T1-10: only the given points).
+struct EquationOfState {
+  Id id = 0;
+  bool tabulated = false;
+  double c[7] = {0, 0, 0, 0, 0, 0, 0};
+  double gamma = 0, e0 = 0, v0 = 1;
+  std::vector<double> ev, ct, tt;
+  std::string keyword;
+  SourcePos pos;
+};
+
+/// *MAT_ADD_EROSION: failure criteria added to material MID (0: not used; EXCL values read as
+/// 0). See element::ErosionCriteria for their meaning.
+struct AddErosion {
+  Id mid = 0;
+  double mxpres = 0, mnpres = 0, sigp1 = 0, sigvm = 0, effeps = 0;
+  double mxeps = 0, mneps = 0, voleps = 0, epssh = 0;
+  int ncs = 1;
   SourcePos pos;
 };
 
@@ -407,6 +433,7 @@ struct Timestep {
   double dtinit = 0;
   double tssfac = 0.9;
   double dt2ms = 0;
+  int erode = 0; ///< 1: solids whose step falls below DTMIN dt0 are deleted, not the run ended
   SourcePos pos;
 };
 
@@ -483,6 +510,8 @@ struct Model {
   std::vector<PrescribedMotion> prescribed;
   std::vector<NodalRigidBody> nodal_rigid_bodies;
   std::vector<Weld> welds;
+  std::map<Id, AddErosion> add_erosion; ///< by MID
+  std::map<Id, EquationOfState> eos;
   std::vector<RigidBodyMerge> rigid_body_merges;
   std::vector<ExtraNodes> extra_nodes;
   std::vector<PointMass> point_masses;

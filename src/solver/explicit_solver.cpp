@@ -195,6 +195,14 @@ void Solver::restore(State s) {
   }
   if (!ok) throw std::invalid_argument("Solver::restore: the state is not one of this problem");
   state_ = std::move(s);
+  set_erode_steps();
+}
+
+void Solver::set_erode_steps() {
+  // ERODE 1: a solid is deleted before its step, scaled by TSSFAC, would fall below DTMIN dt0
+  // (the run would end there otherwise).
+  for (auto& b : setup_.mesh.blocks)
+    if (b.controls.erode) b.controls.erode_step = dt_min_factor_ * state_.step.dt0 / tssfac_;
 }
 
 void Solver::exclude_own_elements(contact::NodeToSurface& nts, const ContactSide& side) const {
@@ -245,6 +253,7 @@ void Solver::initialize() {
   step.dt0 = dt_user > 0.0 ? std::min(dt_user, tssfac_ * step.dt_stable) : tssfac_ * step.dt_stable;
   state_.dt = step.dt0;
   state_.dt_prev = 0.0;
+  set_erode_steps();
   // v^0 with the velocity conditions applied: the prescribed velocities at t = 0 are part of
   // the initial state (their kinetic energy is initial energy, not external work).
   time_phase(kNodal, [&] { synchronize_velocities(); });
@@ -487,6 +496,9 @@ void Solver::compute_element_forces() {
   const double dt = state_.dt_prev; // the step that led to x^{n+1}
   element::NodalFields fields{n.x.data(),  n.y.data(),  n.z.data(),
                               n.vx.data(), n.vy.data(), n.vz.data()};
+  fields.x0 = mesh.x0.data();
+  fields.y0 = mesh.y0.data();
+  fields.z0 = mesh.z0.data();
   if (n.has_rotations()) {
     fields.wx = n.wx.data();
     fields.wy = n.wy.data();

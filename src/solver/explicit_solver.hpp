@@ -148,6 +148,7 @@ private:
   /// Velocity kick over h; returns the work of the velocity boundary conditions.
   double kick(double h, double t_target, bool to_full_step);
   void check_finite() const;
+  void set_erode_steps();
   /// Tied contacts (tied_contact.cpp): the constraint ties' extra master masses; the slaves'
   /// loads carried by their masters over a kick of h; the slaves' velocities from their
   /// masters'; the penalty ties' spring forces (added to the contact forces), returning their

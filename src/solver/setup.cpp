@@ -31,6 +31,7 @@ material::Law make_law(const model::Material& m, const model::Model& model) {
   case model::MaterialKind::Elastic:
   case model::MaterialKind::Rigid: // the elastic constants serve the contact stiffness
     return elastic;
+  case model::MaterialKind::Null:          // the part's EOS makes the law (null_law)
   case model::MaterialKind::SpringElastic: // discrete laws: the block's DiscreteLaw (no mass)
   case model::MaterialKind::DamperViscous:
   case model::MaterialKind::SpringNonlinearElastic:
@@ -69,6 +70,34 @@ material::Law make_law(const model::Material& m, const model::Model& model) {
     return j;
   }
   return elastic;
+}
+
+/// *MAT_NULL with the part's equation of state; its elastic constants carry the density and the
+/// EOS's bulk modulus at the initial state (no shear).
+material::Law null_law(const model::Material& m, const model::EquationOfState& e) {
+  material::NullEos law;
+  law.pc = m.pc;
+  law.mu = m.viscosity;
+  auto& eos = law.eos;
+  eos.kind = e.tabulated ? material::Eos::Kind::Tabulated : material::Eos::Kind::LinearPolynomial;
+  std::copy(std::begin(e.c), std::end(e.c), eos.c);
+  eos.gamma = e.gamma;
+  eos.ev = e.ev;
+  eos.ct = e.ct;
+  eos.tt = e.tt;
+  eos.e0 = e.e0;
+  eos.v0 = e.v0;
+  const double k = eos.bulk(e.v0, e.e0);
+  material::Elastic& el = law.elastic;
+  el.rho = m.ro;
+  el.bulk = k;
+  el.lambda = k;
+  el.shear = 0.0;
+  el.young = 0.0;
+  el.poisson = 0.5;
+  law.variables[0].initial = e.v0;
+  law.variables[1].initial = e.e0;
+  return law;
 }
 
 std::vector<Index> node_set(const model::Model& model, const Setup& s, model::Id id,
@@ -561,7 +590,14 @@ Setup build_setup(const model::Model& model) {
     if (!pe.shell && !pe.discrete) b.type = solid_type(model, part, pid, elems);
     b.part_id = pid;
     b.name = part.title.empty() ? "part " + std::to_string(pid) : part.title;
-    b.law = make_law(model.materials.at(part.mid), model);
+    const model::Material& part_mat = model.materials.at(part.mid);
+    b.law = part_mat.kind == model::MaterialKind::Null
+                ? null_law(part_mat, model.eos.at(part.eosid))
+                : make_law(part_mat, model);
+    if (part_mat.kind == model::MaterialKind::Null && pe.shell)
+      throw InputError(part.pos, "MID",
+                       "*MAT_NULL on shells (part " + std::to_string(pid) +
+                           ") is not supported: null shells carry no load");
     b.rigid = model.materials.at(part.mid).kind == model::MaterialKind::Rigid;
     model::Hourglass hg = model.control_hourglass;
     double q1 = model.bulk_viscosity.q1, q2 = model.bulk_viscosity.q2;
@@ -574,6 +610,25 @@ Setup build_setup(const model::Model& model) {
     b.controls.hourglass.qh = hg.qh;
     b.controls.q1 = q1;
     b.controls.q2 = q2;
+    b.controls.erode = model.timestep.erode == 1 && !pe.shell && !pe.discrete && !b.rigid;
+    if (const auto ae = model.add_erosion.find(part.mid); ae != model.add_erosion.end()) {
+      const model::AddErosion& a = ae->second;
+      if (pe.shell || pe.discrete || b.rigid)
+        throw InputError(a.pos, "MID",
+                         "*MAT_ADD_EROSION of material " + std::to_string(part.mid) + " on part " +
+                             std::to_string(pid) + ": erosion criteria are " +
+                             "supported on deformable solids only (the part is " +
+                             (b.rigid    ? "rigid"
+                              : pe.shell ? "of shells"
+                                         : "of springs") +
+                             ")");
+      b.controls.erosion = {a.mxpres, a.mnpres, a.sigp1,  a.sigvm, a.effeps,
+                            a.mxeps,  a.mneps,  a.voleps, a.epssh, a.ncs};
+    }
+    if (part_mat.kind == model::MaterialKind::Null) {
+      b.controls.erosion.terod = part_mat.terod;
+      b.controls.erosion.cerod = part_mat.cerod;
+    }
     b.element_id.reserve(elems.size());
     const int npe = b.nodes_per_element();
     b.conn.reserve(npe * elems.size());

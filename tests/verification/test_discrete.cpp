@@ -60,7 +60,7 @@ TEST(Discrete, MassOnASpringOscillatesAtItsFrequency) {
   // 0.014 s) resolves a period in 5 steps; TSSFAC 0.05 gives 90 (in a model the elements'
   // steps are far smaller than a spring's), for a period error of (omega dt)^2 / 24 = 2e-4.
   const double k = 1e4, m = 1.0, v0 = 0.5, omega = std::sqrt(k / m);
-  for (const std::string mat :
+  for (const std::string& mat :
        {fmt::format("*MAT_SPRING_ELASTIC\n1,{}\n", k),
         fmt::format("*MAT_SPRING_NONLINEAR_ELASTIC\n1,5\n*DEFINE_CURVE\n5\n-1,{}\n1,{}\n", -k,
                     k)}) {

@@ -276,3 +276,135 @@ TEST(Erosion, PowerLawHardeningToItsFailureStrain) {
   std::printf("power-law failure at EPSF: t_fail / t_f = %.6f (one step %.1e t_f)\n",
               r.t_fail / t_f, r.dt / t_f);
 }
+
+TEST(Erosion, AddErosionCriteria) {
+  // *MAT_ADD_EROSION on an elastic cube (nu = 0: uniaxial strain and stress alike) pulled at
+  // 1 m/s: the axial log strain is ln(1 + v t / L) and sigma = E times it (rate form). MXEPS
+  // 0.02 deletes it when ln(lambda) = 0.02, SIGVM 0.01 E when sigma = 0.01 E, both with NCS 2
+  // at the later one; a field equal to EXCL is not used.
+  const double v = 1000.0, L = 1.0;
+  const std::string elastic = fmt::format("*MAT_ELASTIC\n1,{},{},0.0\n", kRho, kE);
+  struct Case {
+    std::string cards;
+    double strain; ///< log strain at deletion
+  };
+  const Case cases[] = {
+      {"*MAT_ADD_EROSION\n1\n0,0,0,0.02\n", 0.02},
+      {fmt::format("*MAT_ADD_EROSION\n1\n0,0,{}\n", 0.01 * kE), 0.01},
+      {fmt::format("*MAT_ADD_EROSION\n1,0,0,0,0,0,0,2\n0,0,{},0.02\n", 0.01 * kE), 0.02},
+      {fmt::format("*MAT_ADD_EROSION\n1,888,888,888,888\n888,888,{},888,888\n", 0.01 * kE), 0.01},
+  };
+  for (const Case& c : cases) {
+    const double t_ref = L * (std::exp(c.strain) - 1.0) / v;
+    const FailureRun r = run_until_failure(
+        io::read_deck_string(cube_in_tension(elastic + c.cards, v, 1.5 * t_ref), "add.k"));
+    EXPECT_EQ(r.failed, 1u) << c.cards;
+    EXPECT_GE(r.t_fail, t_ref - 1e-12) << c.cards;
+    EXPECT_LE(r.t_fail, t_ref + r.dt + 1e-12) << c.cards;
+    EXPECT_LT(r.balance, 1e-5) << c.cards;
+    std::printf("*MAT_ADD_EROSION at log strain %.3f: deleted at %.6g, closed form %.6g (step "
+                "%.2g); balance %.1e\n",
+                c.strain, r.t_fail, t_ref, r.dt, r.balance);
+  }
+}
+
+TEST(Erosion, NullMaterialCompressionAndCutoff) {
+  // *MAT_NULL with *EOS_LINEAR_POLYNOMIAL C1 = K (and C2), the cube compressed by its top at
+  // 1 m/s under uniaxial strain (held laterally): the pressure is the EOS's at V, C1 mu + C2 mu^2
+  // with mu = 1/V - 1, and no deviatoric stress (MU 0). The tabulated EOS of the same curve
+  // gives the same pressure; pulled instead, the pressure stops at the cutoff PC.
+  const double K = 2.0e3, C2 = 5.0e3, rho = 1e-9, v = 1000.0, t_end = 2e-4;
+  auto deck = [&](const std::string& eos, double dir, double pc) {
+    std::string d =
+        cube_in_tension(fmt::format("*MAT_NULL\n1,{},{}\n", rho, pc) + eos, dir * v, t_end);
+    d.replace(d.find("*PART\ncube\n1,1,1"), 16, "*PART\ncube\n1,1,1,1");
+    // held laterally: uniaxial strain
+    d.replace(d.find("*BOUNDARY_SPC_NODE\n"), 19,
+              "*BOUNDARY_SPC_NODE\n2,0,1,0,0\n3,0,1,1,0\n4,0,0,1,0\n6,0,1,0,0\n7,0,1,1,0\n"
+              "8,0,0,1,0\n");
+    return d;
+  };
+  auto pressure = [&](const std::string& d, double& v_rel) {
+    solver::Solver s(io::read_deck_string(d, "null.k"), {});
+    EXPECT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
+        << s.error_message();
+    const auto& st = s.state().blocks[0];
+    v_rel = st.material.at(0, 0);
+    EXPECT_NEAR(st.stress.at(0, 0), st.stress.at(0, 2), 1e-9 * std::abs(st.stress.at(0, 2)));
+    return -(st.stress.at(0, 0) + st.stress.at(0, 1) + st.stress.at(0, 2)) / 3.0;
+  };
+  double vr = 0;
+  const double p_poly =
+      pressure(deck(fmt::format("*EOS_LINEAR_POLYNOMIAL\n1,0,{},{}\n", K, C2), -1.0, -1e30), vr);
+  const double mu = 1.0 / vr - 1.0, p_ref = K * mu + C2 * mu * mu;
+  EXPECT_NEAR(vr, 1.0 - v * t_end, 1e-6); // ln V integrated by the mid-step rule: O(dt^2)
+  EXPECT_NEAR(p_poly / p_ref, 1.0, 1e-6);
+  // The same curve, tabulated densely in ln V.
+  std::string table = "*EOS_TABULATED\n1,0,0,1\n";
+  std::vector<double> ev, c;
+  for (int k = 0; k < 10; ++k) {
+    ev.push_back(-0.03 * k);
+    const double m = std::exp(0.03 * k) - 1.0;
+    c.push_back(K * m + C2 * m * m);
+  }
+  for (const auto* row : {&ev, &c})
+    for (int h = 0; h < 2; ++h)
+      for (int f = 0; f < 5; ++f)
+        table += fmt::format("{:16.9e}{}", (*row)[5 * h + f], f == 4 ? "\n" : "");
+  table += "0,0,0,0,0\n0,0,0,0,0\n";
+  const double p_tab = pressure(deck(table, -1.0, -1e30), vr);
+  // Linear between points h = 0.03 apart in ln V: an error of about h^2 p'' / 8, 3e-3 here.
+  EXPECT_NEAR(p_tab / p_ref, 1.0, 5e-3);
+  const double p_cut =
+      pressure(deck(fmt::format("*EOS_LINEAR_POLYNOMIAL\n1,0,{}\n", K), 1.0, -50.0), vr);
+  EXPECT_NEAR(p_cut, -50.0, 1e-9);
+  std::printf("null + EOS at V = %.3f: linear polynomial p / p_EOS %.8f, tabulated %.5f; cut off "
+              "in tension at %.3f\n",
+              1.0 - v * t_end, p_poly / p_ref, p_tab / p_ref, p_cut);
+}
+
+TEST(Erosion, NullMaterialPlaneWave) {
+  // A column of *MAT_NULL (EOS C1 = K, no viscosity) held laterally, pushed at V by its top:
+  // the acoustic wave carries p = rho c V, c = sqrt(K / rho) (V << c).
+  const double K = 2.2e3, rho = 1e-9, V = 1000.0, c = std::sqrt(K / rho);
+  const int n = 40;
+  std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + fmt::format("{:.10g},0\n", 0.6 * n / c);
+  d += "*PART\nwater\n1,1,1,1\n*SECTION_SOLID\n1,1\n";
+  d += fmt::format("*MAT_NULL\n1,{}\n*EOS_LINEAR_POLYNOMIAL\n1,0,{}\n*NODE\n", rho, K);
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= 1; ++j)
+      for (int i = 0; i <= 1; ++i)
+        d += fmt::format("{},{},{},{},3\n", 1 + i + 2 * j + 4 * k, i, j, k);
+  d += "*ELEMENT_SOLID\n";
+  for (int k = 0; k < n; ++k) {
+    const int b = 1 + 4 * k;
+    d += fmt::format("{},1,{},{},{},{},{},{},{},{}\n", k + 1, b, b + 1, b + 3, b + 2, b + 4, b + 5,
+                     b + 7, b + 6);
+  }
+  d += fmt::format("*SET_NODE_LIST\n2\n{},{},{},{}\n", 4 * n + 1, 4 * n + 2, 4 * n + 3, 4 * n + 4);
+  d += fmt::format("*DEFINE_CURVE\n1\n0,0\n{:.6g},{}\n1,{}\n", 2.0 / c, -V, -V);
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n2,3,0,1\n*END\n";
+  // Nodes held in x and y (TC 3 is z only: use TC 4, x and y).
+  for (std::size_t p = d.find(",3\n"); p != std::string::npos; p = d.find(",3\n", p)) {
+    if (d.compare(p - 1, 1, "*") == 0) break;
+    d.replace(p, 3, ",4\n");
+    if (d.find("*ELEMENT_SOLID") < p) break;
+  }
+  solver::Solver s(io::read_deck_string(d, "column.k"), {});
+  ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
+      << s.error_message();
+  double sum = 0;
+  int count = 0;
+  for (int k = n - 15; k < n - 5; ++k) {
+    const auto& st = s.state().blocks[0];
+    sum += -(st.stress.at(k, 0) + st.stress.at(k, 1) + st.stress.at(k, 2)) / 3.0;
+    ++count;
+  }
+  const double ratio = sum / count / (rho * c * V);
+  EXPECT_NEAR(ratio, 1.0, 0.02);
+  EXPECT_NEAR(s.state().energy.ratio(), 1.0, 0.01);
+  std::printf("null material column: p / (rho c V) %.4f; energy ratio %.5f, hourglass %.2e of "
+              "internal\n",
+              ratio, s.state().energy.ratio(),
+              s.state().energy.hourglass / std::max(1e-300, s.state().energy.internal));
+}

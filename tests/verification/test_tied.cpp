@@ -116,7 +116,9 @@ void wave_across_tie(const std::string& tie, double gap, double tol, const char*
   const double lower = mean_szz(s, 0, penalty ? 0.06 : 0.075, 0.1),
                upper = mean_szz(s, 1, 0.12 + gap, 0.16 + gap);
   EXPECT_NEAR(lower / sigma, 1.0, tol) << name;
-  if (!penalty) EXPECT_NEAR(upper / sigma, 1.0, tol) << name;
+  if (!penalty) {
+    EXPECT_NEAR(upper / sigma, 1.0, tol) << name;
+  }
   EXPECT_NEAR(s.state().energy.ratio(), 1.0, 0.01) << name;
   std::printf("%s: sigma_zz / (rho c v) lower %.4f, upper %.4f; energy ratio %.5f\n", name,
               lower / sigma, upper / sigma, s.state().energy.ratio());

@@ -62,7 +62,9 @@ void read_control_timestep(ReadContext& ctx, const Block& block) {
   c.require_zero("LCTM", "maximum time step curve");
   c.require_zero("ISDO", "shell characteristic length option");
   c.require_zero("TSLIMT", "shell minimum time step by mass scaling");
-  c.require_zero("ERODE", "erosion of solids and shells when the step falls below DTMIN");
+  ts.erode = c.integer("ERODE");
+  if (ts.erode != 0 && ts.erode != 1)
+    throw c.error("ERODE", "must be 0 or 1, got '" + c.text("ERODE") + "'");
   c.require_zero("MS1ST", "mass scaling on the first step only");
   ts.pos = c.pos();
 }

@@ -3,6 +3,7 @@
 #include "io/keyword/handlers.hpp"
 
 #include <cmath>
+#include <optional>
 
 namespace crumple::io::keyword {
 namespace {
@@ -271,6 +272,156 @@ void read_mat_spring_nonlinear_elastic(ReadContext& ctx, const Block& block) {
   c->require_zero("LCR", "rate effects on the force");
   cards.expect_end();
   add_material(ctx, std::move(m), *c);
+}
+
+/// Card 1 `MID EXCL MXPRES MNEPS EFFEPS VOLEPS NUMFIP NCS`, card 2 `MNPRES SIGP1 SIGVM MXEPS
+/// EPSSH SIGTH IMPULSE FAILTM`, optional cards 3-4 (damage and regularization: must hold their
+/// defaults). A field equal to EXCL (when EXCL is not 0) is not used, as a 0 is not.
+/// SIGTH/IMPULSE (stress impulse), FAILTM (failure time) and NUMFIP other than 1 are refused.
+void read_mat_add_erosion(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef card1[] = {{"MID"},    {"EXCL"},   {"MXPRES"}, {"MNEPS"},
+                                       {"EFFEPS"}, {"VOLEPS"}, {"NUMFIP"}, {"NCS"}};
+  static constexpr FieldDef card2[] = {{"MNPRES"}, {"SIGP1"}, {"SIGVM"},   {"MXEPS"},
+                                       {"EPSSH"},  {"SIGTH"}, {"IMPULSE"}, {"FAILTM"}};
+  static constexpr FieldDef card3[] = {{"IDAM"},   {"DMGTYP"}, {"LCSDG"},  {"ECRIT"},
+                                       {"DMGEXP"}, {"DCRIT"},  {"FADEXP"}, {"LCREGD"}};
+  static constexpr FieldDef card4[] = {{"SIZFLG"}, {"REFSZ"}, {"NAHSV"},
+                                       {"LCSRS"},  {"SHRF"},  {"BIAXF"}};
+  CardStream cards(block);
+  if (block.has_option("TITLE")) cards.next_title();
+  const Card c = cards.next(card1);
+  model::AddErosion a;
+  a.mid = c.positive_id("MID");
+  a.pos = c.pos();
+  const double excl = c.real("EXCL");
+  auto value = [&](const Card& k, std::string_view f) {
+    const double v = k.real(f);
+    return excl != 0 && v == excl ? 0.0 : v;
+  };
+  a.mxpres = value(c, "MXPRES");
+  a.mneps = value(c, "MNEPS");
+  a.effeps = value(c, "EFFEPS");
+  a.voleps = value(c, "VOLEPS");
+  const double numfip = value(c, "NUMFIP");
+  if (numfip != 0 && numfip != 1)
+    throw c.unsupported("NUMFIP", c.text("NUMFIP") + " (points of a shell that must fail)");
+  const double ncs = value(c, "NCS");
+  if (ncs < 0 || ncs != std::floor(ncs))
+    throw c.error("NCS", "must be a count of criteria, got '" + c.text("NCS") + "'");
+  a.ncs = ncs == 0 ? 1 : static_cast<int>(ncs);
+  if (const std::optional<Card> c2 = cards.next_optional(card2)) {
+    a.mnpres = value(*c2, "MNPRES");
+    a.sigp1 = value(*c2, "SIGP1");
+    a.sigvm = value(*c2, "SIGVM");
+    a.mxeps = value(*c2, "MXEPS");
+    a.epssh = value(*c2, "EPSSH");
+    for (const char* f : {"SIGTH", "IMPULSE"})
+      if (value(*c2, f) != 0) throw c2->unsupported(f, c2->text(f) + " (stress impulse failure)");
+    if (value(*c2, "FAILTM") != 0)
+      throw c2->unsupported("FAILTM", c2->text("FAILTM") + " (failure at a given time)");
+  }
+  for (const Layout layout : {Layout(card3), Layout(card4)}) {
+    const std::optional<Card> k = cards.next_optional(layout);
+    if (!k) break;
+    for (const FieldDef& f : layout)
+      if (value(*k, f.name) != 0)
+        throw k->unsupported(f.name, k->text(f.name) + " (damage and regularization of erosion)");
+  }
+  cards.skip_rest();
+  insert_unique(ctx.model.add_erosion, a.mid, std::move(a), c, "MID",
+                "*MAT_ADD_EROSION of material");
+}
+
+/// `MID RO PC MU TEROD CEROD YM PR`: YM and PR (null beams and shells only) must be 0.
+void read_mat_null(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef layout[] = {{"MID"},   {"RO"},    {"PC"}, {"MU"},
+                                        {"TEROD"}, {"CEROD"}, {"YM"}, {"PR"}};
+  CardStream cards(block);
+  std::string title = optional_title(cards, block);
+  const Card c = cards.next(layout);
+  model::Material m;
+  m.id = c.positive_id("MID");
+  m.kind = model::MaterialKind::Null;
+  m.keyword = block.name;
+  m.title = std::move(title);
+  m.ro = c.real("RO");
+  m.pc = c.real("PC");
+  if (m.pc > 0)
+    throw c.error("PC", "the pressure cutoff must be 0 or negative, got '" + c.text("PC") + "'");
+  m.viscosity = c.real("MU");
+  if (m.viscosity < 0) throw c.error("MU", "viscosity must not be negative");
+  m.terod = c.real("TEROD");
+  m.cerod = c.real("CEROD");
+  if (m.terod < 0 || m.cerod < 0 || (m.terod > 0 && m.terod <= 1) || m.cerod >= 1)
+    throw c.error(m.cerod >= 1 || m.cerod < 0 ? "CEROD" : "TEROD",
+                  "erosion relative volumes: TEROD above 1, CEROD in (0, 1), or 0 for none");
+  c.require_zero("YM", "Young's modulus of null beams and shells");
+  c.require_zero("PR", "Poisson's ratio of null beams and shells");
+  m.pos = c.pos();
+  cards.expect_end();
+  add_material(ctx, std::move(m), c);
+}
+
+/// *EOS_LINEAR_POLYNOMIAL `EOSID C0 C1 C2 C3 C4 C5 C6`, `E0 V0`.
+void read_eos_linear_polynomial(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef card1[] = {{"EOSID"}, {"C0"}, {"C1"}, {"C2"},
+                                       {"C3"},    {"C4"}, {"C5"}, {"C6"}};
+  static constexpr FieldDef card2[] = {{"E0"}, {"V0"}};
+  CardStream cards(block);
+  if (block.has_option("TITLE")) cards.next_title();
+  const Card c = cards.next(card1);
+  model::EquationOfState e;
+  e.id = c.positive_id("EOSID");
+  for (int k = 0; k < 7; ++k) e.c[k] = c.real("C" + std::to_string(k));
+  if (const std::optional<Card> c2 = cards.next_optional(card2)) {
+    e.e0 = c2->real("E0");
+    e.v0 = c2->real("V0") == 0 ? 1.0 : c2->real("V0");
+  }
+  if (!(e.v0 > 0)) throw c.error("C0", "V0 must be positive");
+  e.keyword = block.name;
+  e.pos = c.pos();
+  cards.expect_end();
+  insert_unique(ctx.model.eos, e.id, std::move(e), c, "EOSID", "equation of state");
+}
+
+/// *EOS_TABULATED `EOSID GAMA E0 V0`, then EV1-EV10, C1-C10, T1-T10 (five 16-wide fields per
+/// card). The points given (EV not blank, from EV1 on) make the table, EV descending.
+void read_eos_tabulated(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef card1[] = {{"EOSID"}, {"GAMA"}, {"E0"}, {"V0"}};
+  static constexpr FieldDef five[] = {{"A1", 16}, {"A2", 16}, {"A3", 16}, {"A4", 16}, {"A5", 16}};
+  CardStream cards(block);
+  if (block.has_option("TITLE")) cards.next_title();
+  const Card c = cards.next(card1);
+  model::EquationOfState e;
+  e.id = c.positive_id("EOSID");
+  e.tabulated = true;
+  e.gamma = c.real("GAMA");
+  e.e0 = c.real("E0");
+  e.v0 = c.real("V0") == 0 ? 1.0 : c.real("V0");
+  std::vector<double>* rows[3] = {&e.ev, &e.ct, &e.tt};
+  std::vector<bool> given;
+  for (int r = 0; r < 3; ++r)
+    for (int half = 0; half < 2; ++half) {
+      const std::optional<Card> k = cards.next_optional(five);
+      for (int f = 0; f < 5; ++f) {
+        const std::string name = "A" + std::to_string(f + 1);
+        if (r == 0) given.push_back(k && !k->blank(name));
+        rows[r]->push_back(k ? k->real(name) : 0.0);
+      }
+    }
+  std::size_t n = 0;
+  while (n < given.size() && given[n]) ++n;
+  if (n == 0) throw c.error("EOSID", "the table has no points (EV1 blank)");
+  for (auto* row : rows) row->resize(n);
+  for (std::size_t k = 1; k < n; ++k)
+    if (!(e.ev[k] < e.ev[k - 1]))
+      throw c.error("EOSID", "EV" + std::to_string(k + 1) + " must be below EV" +
+                                 std::to_string(k) +
+                                 " (the volumetric strains ln V descend, tension to compression)");
+  e.keyword = block.name;
+  e.pos = c.pos();
+  cards.expect_end();
+  insert_unique(ctx.model.eos, e.id, std::move(e), c, "EOSID", "equation of state");
 }
 
 } // namespace crumple::io::keyword

@@ -212,7 +212,6 @@ void read_part(ReadContext& ctx, const Block& block) {
     p.secid = c.id("SECID");
     p.mid = c.id("MID");
     p.eosid = c.id("EOSID");
-    c.require_zero("EOSID", "equation of state");
     p.hgid = c.id("HGID");
     c.require_zero("ADPOPT", "adaptive remeshing");
     c.require_zero("TMID", "thermal material");

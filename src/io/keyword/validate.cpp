@@ -188,6 +188,19 @@ private:
                              std::to_string(p.mid));
       // Springs and dampers take the discrete laws, and only they do.
       const auto& mat = m_.materials.at(p.mid);
+      // *MAT_NULL takes an equation of state, and only it does here.
+      const bool null = mat.kind == model::MaterialKind::Null;
+      if (null && p.eosid == 0)
+        throw InputError(p.pos, "EOSID of *PART",
+                         "part " + std::to_string(id) + ": *MAT_NULL needs an equation of state");
+      if (p.eosid != 0 && !null)
+        throw InputError(p.pos, "EOSID of *PART",
+                         "part " + std::to_string(id) + ": an equation of state with " +
+                             mat.keyword + " is not supported (only with *MAT_NULL)");
+      if (p.eosid != 0 && !m_.eos.contains(p.eosid))
+        throw InputError(p.pos, "EOSID of *PART",
+                         "part " + std::to_string(id) + ": undefined equation of state " +
+                             std::to_string(p.eosid));
       if (discrete_section != model::is_discrete(mat.kind))
         throw InputError(p.pos, "MID of *PART",
                          "part " + std::to_string(id) + ": material " + std::to_string(p.mid) +
@@ -223,6 +236,9 @@ private:
         continue;
       }
       if (mat.ro <= 0) throw fail("RO", "density must be positive, got " + num(mat.ro));
+      if (!(mat.ro <= 1e100) || !(mat.ro >= 1e-100))
+        throw fail("RO", "density out of range (1e-100 to 1e100), got " + num(mat.ro));
+      if (mat.kind == MaterialKind::Null) continue; // the part's *EOS gives the pressure
       if (mat.e <= 0) throw fail("E", "Young's modulus must be positive, got " + num(mat.e));
       // Far beyond any unit system: wave speeds, masses and energies of such numbers overflow.
       if (!(mat.ro <= 1e100) || !(mat.ro >= 1e-100))
@@ -482,10 +498,14 @@ private:
   /// contacts, as point masses; Crumple takes them out (ENMASS 0). It matters only when
   /// elements can fail.
   void check_erosion() const {
+    for (const auto& [mid, a] : m_.add_erosion)
+      if (!m_.materials.contains(mid))
+        throw InputError(a.pos, "MID of *MAT_ADD_EROSION",
+                         "material " + std::to_string(mid) + " is not defined");
     const auto& cc = m_.control_contact;
     if (cc.enmass == 0) return;
     for (const auto& [id, mat] : m_.materials)
-      if (mat.fail > 0.0 || mat.tdel > 0.0)
+      if (mat.fail > 0.0 || mat.tdel > 0.0 || m_.add_erosion.contains(id))
         throw InputError(cc.pos, "ENMASS of *CONTROL_CONTACT",
                          "unsupported value " + std::to_string(cc.enmass) +
                              " (nodes of eroded elements kept in contact), with material " +

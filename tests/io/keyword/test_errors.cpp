@@ -342,9 +342,9 @@ TEST(DeckErrors, ControlsWithoutPhysicsReadAndDynamicRelaxationIsRefused) {
   const std::string energy = "3";
   expect_error(cube_deck("", "*CONTROL_ENERGY\n" + energy + "\n"), energy,
                "HGEN of *CONTROL_ENERGY", {"must be 0, 1 or 2"});
-  const std::string erode = "0.0,0.9,0,0.0,0.0,0,1";
+  const std::string erode = "0.0,0.9,0,0.0,0.0,0,2";
   expect_error(cube_deck("", "*CONTROL_TIMESTEP\n" + erode + "\n"), erode,
-               "ERODE of *CONTROL_TIMESTEP", {"unsupported"});
+               "ERODE of *CONTROL_TIMESTEP", {"must be 0 or 1"});
   // Solid and solution controls: read when they change nothing, refused when they would.
   EXPECT_NO_THROW(read_deck_string(
       cube_deck("", "*CONTROL_SOLID\n0,0,4,1\n*CONTROL_SOLUTION\n0\n*CONTROL_ACCURACY\n1,4\n"
