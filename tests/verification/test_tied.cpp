@@ -287,3 +287,21 @@ TEST(TiedContact, UnsupportedFormsAreRefused) {
     EXPECT_THROW(io::read_deck_string(bar_deck(card, 1e-6, ""), "tied_bad.k"), InputError) << card;
   }
 }
+
+TEST(TiedContact, ThreadCountDoesNotChangeTheBits) {
+  // The ties are applied in one fixed order, after the canonical element assembly: 1 and 2
+  // threads give the same state bit for bit (constraint and penalty ties).
+  for (const char* tie : {"*CONTACT_TIED_NODES_TO_SURFACE\n3,1,4,3\n",
+                          "*CONTACT_TIED_NODES_TO_SURFACE_OFFSET\n3,1,4,3\n"}) {
+    const std::string bc = "*BOUNDARY_SPC_SET\n1,0,0,0,1\n*DEFINE_CURVE\n1\n0,0\n2e-6,1\n1,1\n"
+                           "*BOUNDARY_PRESCRIBED_MOTION_SET\n2,3,0,1,-1.0\n";
+    const model::Model m = io::read_deck_string(bar_deck(tie, 2e-5, bc), "threads.k");
+    solver::RunOptions one, two;
+    one.threads = 1;
+    two.threads = 2;
+    solver::Solver a(m, one), b(m, two);
+    ASSERT_EQ(a.run([](const solver::Solver&, bool) {}), solver::Termination::Normal);
+    ASSERT_EQ(b.run([](const solver::Solver&, bool) {}), solver::Termination::Normal);
+    EXPECT_TRUE(a.state() == b.state()) << tie;
+  }
+}
