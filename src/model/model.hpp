@@ -288,6 +288,15 @@ struct PointMass {
   SourcePos pos;
 };
 
+/// *ELEMENT_MASS_PART (_SET): mass added to a part's (or part set's) nodes in proportion to
+/// their mass from the part's elements: ADDMASS, or FINMASS less the part's mass.
+struct PartMass {
+  Id target = 0;
+  bool is_set = false;
+  double addmass = 0, finmass = 0;
+  SourcePos pos;
+};
+
 /// Initial velocity of a group of nodes: *INITIAL_VELOCITY_GENERATION (rigid rotation plus
 /// translation), *INITIAL_VELOCITY_NODE (node, no rotation) or *INITIAL_VELOCITY (node set).
 struct InitialVelocity {
@@ -510,6 +519,7 @@ struct Model {
   std::vector<PrescribedMotion> prescribed;
   std::vector<NodalRigidBody> nodal_rigid_bodies;
   std::vector<Weld> welds;
+  std::vector<PartMass> part_masses;
   std::map<Id, AddErosion> add_erosion; ///< by MID
   std::map<Id, EquationOfState> eos;
   std::vector<RigidBodyMerge> rigid_body_merges;

@@ -961,6 +961,34 @@ Setup build_setup(const model::Model& model) {
   // *ELEMENT_MASS: point masses added to their nodes' lumped masses.
   for (const auto& pm : model.point_masses)
     s.point_masses.push_back({node_of(s, pm.nid, pm.pos, "NID"), pm.mass});
+  // *ELEMENT_MASS_PART: the added mass shared by the parts' nodes as their elements' masses.
+  for (const auto& pm : model.part_masses) {
+    std::vector<model::Id> parts{pm.target};
+    if (pm.is_set) {
+      const auto it = model.part_sets.find(pm.target);
+      if (it == model.part_sets.end())
+        throw InputError(pm.pos, "PID",
+                         "part set " + std::to_string(pm.target) + " is not defined");
+      parts = it->second.parts;
+    }
+    std::vector<double> m(mesh.num_nodes(), 0.0);
+    for (const auto& b : mesh.blocks)
+      if (std::find(parts.begin(), parts.end(), b.part_id) != parts.end())
+        add_block_masses(mesh, b, m, nullptr);
+    double total = 0.0;
+    for (const double v : m) total += v;
+    if (!(total > 0.0))
+      throw InputError(pm.pos, "PID",
+                       std::string(pm.is_set ? "part set " : "part ") + std::to_string(pm.target) +
+                           " has no elements with mass to share the added mass");
+    const double add = pm.finmass > 0.0 ? pm.finmass - total : pm.addmass;
+    if (add < 0.0)
+      throw InputError(pm.pos, "FINMASS",
+                       "the final mass " + number(pm.finmass) + " is below the part's own " +
+                           number(total));
+    for (std::size_t i = 0; i < m.size(); ++i)
+      if (m[i] > 0.0) s.point_masses.push_back({static_cast<Index>(i), add * m[i] / total});
+  }
 
   for (const auto& l : model.nodal_loads) {
     const std::vector<Index> nodes = l.is_set

@@ -381,3 +381,25 @@ TEST(RigidBody, MergedRigidPartsMoveAsOne) {
   bad.replace(bad.find(on_a), on_a.size(), "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n2,3");
   EXPECT_THROW(solver::Solver(io::read_deck_string(bad, "bad.k"), {}), InputError);
 }
+
+TEST(PointMass, PartMassIsSharedByTheNodesAsTheirMass) {
+  // *ELEMENT_MASS_PART: ADDMASS on bar A is shared by its nodes in proportion to their
+  // element mass (the end nodes half the inner ones); FINMASS makes the part's mass that
+  // value. B is untouched.
+  const double bar_mass = 3.0 * 7.85e-9;
+  for (const auto& [card, total] : {std::pair{"*ELEMENT_MASS_PART\n1,3e-8\n", bar_mass + 3e-8},
+                                    std::pair{"*ELEMENT_MASS_PART\n1,0,1e-7\n", 1e-7}}) {
+    solver::Solver s(io::read_deck_string(two_bars(card), "mass_part.k"), {});
+    const auto& n = s.state().nodes;
+    double a = 0.0, b = 0.0;
+    for (std::size_t i = 0; i < n.mass.size(); ++i)
+      (s.setup().mesh.node_id[i] > 100 ? b : a) += n.mass[i];
+    EXPECT_NEAR(a / total, 1.0, 1e-12) << card;
+    EXPECT_NEAR(b / bar_mass, 1.0, 1e-12) << card;
+    const auto end = s.setup().node_index.at(1), inner = s.setup().node_index.at(5);
+    EXPECT_NEAR(n.mass[inner] / n.mass[end], 2.0, 1e-12) << card;
+  }
+  EXPECT_THROW(solver::Solver(
+                   io::read_deck_string(two_bars("*ELEMENT_MASS_PART\n1,0,1e-9\n"), "less.k"), {}),
+               InputError);
+}

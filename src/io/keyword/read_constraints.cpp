@@ -152,4 +152,23 @@ void read_element_mass(ReadContext& ctx, const Block& block) {
   }
 }
 
+/// Cards `PID ADDMASS FINMASS LCID` (_SET: PSID): LCID (a mass that changes in time) refused.
+void read_element_mass_part(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef layout[] = {{"PID"}, {"ADDMASS"}, {"FINMASS"}, {"LCID"}};
+  const bool is_set = block.has_option("SET");
+  for (CardStream cards(block); cards.more();) {
+    const Card c = cards.next(layout);
+    model::PartMass p;
+    p.target = c.positive_id("PID");
+    p.is_set = is_set;
+    p.addmass = c.real("ADDMASS");
+    p.finmass = c.real("FINMASS");
+    if (p.addmass < 0 || p.finmass < 0 || !(p.addmass <= 1e100) || !(p.finmass <= 1e100))
+      throw c.error(p.addmass < 0 ? "ADDMASS" : "FINMASS", "a mass must be 0 or positive");
+    c.require_zero("LCID", "added mass that changes in time");
+    p.pos = c.pos();
+    ctx.model.part_masses.push_back(std::move(p));
+  }
+}
+
 } // namespace crumple::io::keyword

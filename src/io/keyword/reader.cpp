@@ -113,6 +113,7 @@ constexpr KeywordEntry keyword_table[] = {
      read_constrained_generalized_weld},
     {"*CONSTRAINED_RIGID_BODIES", "", read_constrained_rigid_bodies},
     {"*ELEMENT_MASS", "", read_element_mass},
+    {"*ELEMENT_MASS_PART", "SET", read_element_mass_part},
     {"*RIGIDWALL_PLANAR", "ID FINITE MOVING", read_rigidwall_planar},
     {"*RIGIDWALL_GEOMETRIC_FLAT", "ID MOTION DISPLAY", read_rigidwall_geometric},
     {"*RIGIDWALL_GEOMETRIC_PRISM", "ID MOTION DISPLAY", read_rigidwall_geometric},
