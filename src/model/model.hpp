@@ -288,6 +288,17 @@ struct PointMass {
   SourcePos pos;
 };
 
+/// *CONSTRAINED_JOINT_SPHERICAL (N1 N2), _REVOLUTE and _CYLINDRICAL (N1-N4): penalty joints
+/// between node pairs that coincide at t = 0 (N1-N2, N3-N4), each node usually on a rigid body.
+struct Joint {
+  enum class Kind { Spherical, Revolute, Cylindrical };
+  Kind kind = Kind::Spherical;
+  std::array<Id, 4> nodes{};
+  double rps = 1.0; ///< relative penalty stiffness
+  std::string keyword;
+  SourcePos pos;
+};
+
 /// *ELEMENT_MASS_PART (_SET): mass added to a part's (or part set's) nodes in proportion to
 /// their mass from the part's elements: ADDMASS, or FINMASS less the part's mass.
 struct PartMass {
@@ -520,6 +531,7 @@ struct Model {
   std::vector<NodalRigidBody> nodal_rigid_bodies;
   std::vector<Weld> welds;
   std::vector<PartMass> part_masses;
+  std::vector<Joint> joints;
   std::map<Id, AddErosion> add_erosion; ///< by MID
   std::map<Id, EquationOfState> eos;
   std::vector<RigidBodyMerge> rigid_body_merges;

@@ -94,6 +94,7 @@ Solver::Solver(const model::Model& model, RunOptions options)
     state_.rigid_bodies.push_back(bs);
   }
   setup_ties();
+  set_joint_masses();
   penalty_ties_ = std::any_of(setup_.ties.begin(), setup_.ties.end(), [](const TieSetup& t) {
     return t.kind == model::ContactInterface::Tie::Offset && !t.nodes.empty();
   });
@@ -196,6 +197,7 @@ void Solver::restore(State s) {
   if (!ok) throw std::invalid_argument("Solver::restore: the state is not one of this problem");
   state_ = std::move(s);
   set_erode_steps();
+  set_joint_stiffness();
 }
 
 void Solver::set_erode_steps() {
@@ -254,6 +256,7 @@ void Solver::initialize() {
   state_.dt = step.dt0;
   state_.dt_prev = 0.0;
   set_erode_steps();
+  set_joint_stiffness();
   // v^0 with the velocity conditions applied: the prescribed velocities at t = 0 are part of
   // the initial state (their kinetic energy is initial energy, not external work).
   time_phase(kNodal, [&] { synchronize_velocities(); });
@@ -683,7 +686,8 @@ constexpr std::size_t kMinParallelChunks = 8;
 void Solver::compute_contact_forces() {
   auto& n = state_.nodes;
   auto& en = state_.energy;
-  if (walls_.empty() && contacts_.empty() && !penalty_ties_) return; // f_contact stays zero
+  if (walls_.empty() && contacts_.empty() && !penalty_ties_ && setup_.joints.empty())
+    return; // f_contact stays zero
   std::fill(n.fcx.begin(), n.fcx.end(), 0.0);
   std::fill(n.fcy.begin(), n.fcy.end(), 0.0);
   std::fill(n.fcz.begin(), n.fcz.end(), 0.0);
@@ -731,6 +735,7 @@ void Solver::compute_contact_forces() {
     state_.contact_forces[c] = force;
   }
   if (penalty_ties_) en.contact += apply_penalty_ties();
+  if (!setup_.joints.empty()) en.contact += apply_joints();
 }
 
 std::vector<Solver::Wall> Solver::walls() const {

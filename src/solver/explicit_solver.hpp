@@ -149,6 +149,11 @@ private:
   double kick(double h, double t_target, bool to_full_step);
   void check_finite() const;
   void set_erode_steps();
+  /// Penalty joints (joints.cpp): their stiffness once the first step is known; their forces
+  /// (added to the contact forces), returning their springs' energy.
+  void set_joint_masses();
+  void set_joint_stiffness();
+  double apply_joints();
   /// Tied contacts (tied_contact.cpp): the constraint ties' extra master masses; the slaves'
   /// loads carried by their masters over a kick of h; the slaves' velocities from their
   /// masters'; the penalty ties' spring forces (added to the contact forces), returning their

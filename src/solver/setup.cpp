@@ -1348,6 +1348,37 @@ Setup build_setup(const model::Model& model) {
 
   check_tie_chains(s.ties, mesh, model);
 
+  // Joints: their node pairs must coincide at t = 0 (to 1e-6 of the model's size).
+  double size = 0.0;
+  for (std::size_t i = 0; i < mesh.num_nodes(); ++i)
+    size = std::max({size, std::abs(mesh.x0[i]), std::abs(mesh.y0[i]), std::abs(mesh.z0[i])});
+  for (const auto& j : model.joints) {
+    JointSetup js;
+    js.kind = j.kind;
+    js.rps = j.rps;
+    const int count = j.kind == model::Joint::Kind::Spherical ? 1 : 2;
+    for (int p = 0; p < count; ++p) {
+      const Index a = node_of(s, j.nodes[2 * p], j.pos, "N1"),
+                  b = node_of(s, j.nodes[2 * p + 1], j.pos, "N2");
+      const double gap =
+          norm(Vec3{mesh.x0[b] - mesh.x0[a], mesh.y0[b] - mesh.y0[a], mesh.z0[b] - mesh.z0[a]});
+      if (gap > 1e-6 * std::max(size, 1e-30))
+        throw InputError(j.pos, p == 0 ? "N2" : "N4",
+                         "nodes " + std::to_string(j.nodes[2 * p]) + " and " +
+                             std::to_string(j.nodes[2 * p + 1]) + " of " + j.keyword +
+                             " do not coincide (" + number(gap) + " apart)");
+      js.pairs.push_back({a, b});
+    }
+    if (count == 2) {
+      js.axis = {js.pairs[0][0], js.pairs[1][0]};
+      const Index a = js.axis[0], b = js.axis[1];
+      if (!(norm(Vec3{mesh.x0[b] - mesh.x0[a], mesh.y0[b] - mesh.y0[a], mesh.z0[b] - mesh.z0[a]}) >
+            0.0))
+        throw InputError(j.pos, "N3", "N1 and N3 of " + j.keyword + " coincide: no axis");
+    }
+    s.joints.push_back(std::move(js));
+  }
+
   if (model.damping.given) {
     s.damping.curve = curve_of(s.curves, model.damping.lcid, model.damping.pos, "LCID");
     // With a curve, VALDMP is unused: the curve gives D(t).

@@ -119,6 +119,17 @@ struct TieSetup {
   double tolerance = 0; ///< the tolerance given (|SST|), or the largest of the built-in rule
 };
 
+/// A penalty joint: node pairs held together (cylindrical: across the axis only).
+struct JointSetup {
+  model::Joint::Kind kind{};
+  std::vector<std::array<Index, 2>> pairs; ///< N1-N2 (and N3-N4)
+  std::array<Index, 2> axis{};             ///< cylindrical: N1, N3 (the axis of the first side)
+  double rps = 1.0;
+  double mass = 0.0;      ///< effective mass of the pairs, set by the solver at t = 0
+  double stiffness = 0.0; ///< set by the solver from the mass and the first step
+  double damping = 0.0;   ///< critical for the pair's own mode
+};
+
 /// The problem: everything the solver needs from the deck, built once and never changed by a
 /// run (the model it came from may be gone). Not copyable: motions and loads point into its
 /// curves.
@@ -142,6 +153,7 @@ struct Setup {
   std::vector<WallSetup> walls;
   std::vector<ContactSetup> contacts;
   std::vector<TieSetup> ties;
+  std::vector<JointSetup> joints;
   std::vector<RigidBody> rigid_bodies; ///< mass and motion set by the solver from the nodes
   /// *ELEMENT_MASS: (node, mass) added to the node's lumped mass.
   std::vector<std::pair<Index, double>> point_masses;

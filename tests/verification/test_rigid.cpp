@@ -403,3 +403,81 @@ TEST(PointMass, PartMassIsSharedByTheNodesAsTheirMass) {
                    io::read_deck_string(two_bars("*ELEMENT_MASS_PART\n1,0,1e-9\n"), "less.k"), {}),
                InputError);
 }
+
+namespace {
+
+/// A rigid arm (a x a x L, part 2) hanging from a fixed rigid block (part 1) by a joint at its
+/// top edge (the z axis through the origin, nodes 1/3 of the block, 101/103 of the arm), under
+/// gravity g along -y, given the angular velocity w0 about z.
+std::string pendulum(const std::string& joint, double w0, double endtim, double dt) {
+  const double a = 0.1, L = 1.0;
+  std::ostringstream d;
+  d << "*KEYWORD\n*CONTROL_TERMINATION\n" << endtim << ",0\n*CONTROL_TIMESTEP\n" << dt << ",0.9\n";
+  d << "*PART\nbase\n1,1,1\n*PART\narm\n2,1,2\n*SECTION_SOLID\n1,1\n";
+  d << "*MAT_RIGID\n1,7850,2.1e11,0.3,0,0,0\n1,7,7\n*MAT_RIGID\n2,7850,2.1e11,0.3\n*NODE\n";
+  // Block: x in [-a, 0], y in [0, a], z in [0, a]; node 1 at the origin, 3 at (0, 0, a).
+  d << "1,0,0,0\n2,-" << a << ",0,0\n3,0,0," << a << "\n4,-" << a << ",0," << a << "\n";
+  d << "5,0," << a << ",0\n6,-" << a << "," << a << ",0\n7,0," << a << "," << a << "\n8,-" << a
+    << "," << a << "," << a << "\n";
+  // Arm: x in [0, a], y in [-L, 0], z in [0, a]; node 101 at the origin, 103 at (0, 0, a).
+  d << "101,0,0,0\n102," << a << ",0,0\n103,0,0," << a << "\n104," << a << ",0," << a << "\n";
+  d << "105,0,-" << L << ",0\n106," << a << ",-" << L << ",0\n107,0,-" << L << "," << a << "\n108,"
+    << a << ",-" << L << "," << a << "\n";
+  d << "*ELEMENT_SOLID\n1,1,1,5,6,2,3,7,8,4\n2,2,105,106,102,101,107,108,104,103\n";
+  d << "*DEFINE_CURVE\n1\n0,9.81\n100,9.81\n*LOAD_BODY_Y\n1\n";
+  d << "*INITIAL_VELOCITY_GENERATION\n2,2," << w0 << "\n0,0,0,0,0,1\n";
+  d << joint << "*END\n";
+  return d.str();
+}
+
+} // namespace
+
+TEST(Joint, RevoluteHingeMakesAPendulum) {
+  // The rigid arm hangs from a *CONSTRAINED_JOINT_REVOLUTE about z at its top edge, so it
+  // starts turned by atan(x_c / d) from its rest (its centre is off the hinge's vertical) and
+  // swings: period 2 pi sqrt(I_O / (m g d)) (1 + theta^2 / 16), I_O the arm's moment about the
+  // hinge from its own (lumped) inertia, d the hinge-to-centre distance, theta the amplitude.
+  // Measured between two upward zero crossings of its angular velocity; the hinge's node pairs
+  // stay together (the springs' static deflection, 2e-5 of the arm). A spherical joint at the
+  // hinge point and a cylindrical one on the z axis let it swing the same in this plane.
+  const double g = 9.81;
+  for (const char* joint :
+       {"*CONSTRAINED_JOINT_REVOLUTE\n1,101,3,103\n", "*CONSTRAINED_JOINT_SPHERICAL\n1,101\n",
+        "*CONSTRAINED_JOINT_CYLINDRICAL\n1,101,3,103\n"}) {
+    // The arm's mass, centre and inertia from a probe run, for the reference.
+    solver::Solver probe(io::read_deck_string(pendulum(joint, 0.0, 1e-4, 1e-4), "p.k"), {});
+    probe.initialize();
+    const auto& arm = probe.rigid_bodies().at(1);
+    const double m = arm.mass(), xc = arm.com()[0], yc = arm.com()[1];
+    const double dcm = std::hypot(xc, yc);
+    const double i_c = probe.state().rigid_bodies.at(1).inertia[2][2];
+    const double w_n = std::sqrt(m * g * dcm / (i_c + m * dcm * dcm));
+    const double theta = std::atan2(xc, -yc);
+    const double period = 2.0 * M_PI / w_n * (1.0 + theta * theta / 16.0);
+    solver::Solver s(
+        io::read_deck_string(pendulum(joint, 0.0, 1.7 * period, period / 4000.0), "pend.k"), {});
+    double w_prev = 0.0, t_prev = 0.0, worst_gap = 0.0;
+    std::vector<double> up;
+    const auto i1 = s.setup().node_index.at(1), i2 = s.setup().node_index.at(101);
+    ASSERT_EQ(s.run([&](const solver::Solver& sv, bool) {
+      const double w = sv.rigid_bodies().at(1).omega()[2], t = sv.state().time;
+      if (t > 0 && w_prev < 0 && w >= 0)
+        up.push_back(t_prev + (t - t_prev) * -w_prev / (w - w_prev));
+      w_prev = w;
+      t_prev = t;
+      const auto& n = sv.state().nodes;
+      worst_gap =
+          std::max(worst_gap, std::hypot(n.x[i1] - n.x[i2], n.y[i1] - n.y[i2], n.z[i1] - n.z[i2]));
+    }),
+              solver::Termination::Normal)
+        << s.error_message();
+    ASSERT_GE(up.size(), 2u) << joint;
+    const double measured = up[1] - up[0];
+    EXPECT_NEAR(measured / period, 1.0, 2e-3) << joint;
+    EXPECT_LT(worst_gap, 1e-4) << joint;
+    EXPECT_NEAR(s.state().energy.ratio(), 1.0, 1e-3) << joint;
+    std::printf("%s: period / reference %.5f, hinge gap %.1e, energy ratio %.6f\n",
+                std::string(joint).substr(0, std::string(joint).find('\n')).c_str(),
+                measured / period, worst_gap, s.state().energy.ratio());
+  }
+}

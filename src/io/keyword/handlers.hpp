@@ -158,6 +158,7 @@ void read_constrained_generalized_weld(ReadContext& ctx, const Block& block);
 void read_constrained_rigid_bodies(ReadContext& ctx, const Block& block);
 void read_element_mass(ReadContext& ctx, const Block& block);
 void read_element_mass_part(ReadContext& ctx, const Block& block);
+void read_constrained_joint(ReadContext& ctx, const Block& block);
 void read_rigidwall_planar(ReadContext& ctx, const Block& block);
 void read_rigidwall_geometric(ReadContext& ctx, const Block& block);
 /// Ids of the geometric walls without an _ID card: numbered after the planar walls, in deck

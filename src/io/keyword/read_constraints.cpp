@@ -171,4 +171,38 @@ void read_element_mass_part(ReadContext& ctx, const Block& block) {
   }
 }
 
+/// _SPHERICAL, _REVOLUTE, _CYLINDRICAL (`_ID`: a `JID HEADING` card first): card
+/// `N1 N2 N3 N4 N5 N6 RPS DAMP`. N5, N6 (only used by other joints) must be 0; DAMP (damping of
+/// the penalty springs) must be 0: the springs are undamped here; `_FAILURE` is refused.
+void read_constrained_joint(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef id_card[] = {{"JID"}, {"HEADING", 70}};
+  static constexpr FieldDef layout[] = {{"N1"}, {"N2"}, {"N3"},  {"N4"},
+                                        {"N5"}, {"N6"}, {"RPS"}, {"DAMP"}};
+  using Kind = model::Joint::Kind;
+  const Kind kind = block.base == "*CONSTRAINED_JOINT_SPHERICAL"  ? Kind::Spherical
+                    : block.base == "*CONSTRAINED_JOINT_REVOLUTE" ? Kind::Revolute
+                                                                  : Kind::Cylindrical;
+  for (CardStream cards(block); cards.more();) {
+    if (block.has_option("ID")) cards.next(id_card).id("JID");
+    const Card c = cards.next(layout);
+    model::Joint j;
+    j.kind = kind;
+    j.keyword = block.base;
+    const int count = kind == Kind::Spherical ? 2 : 4;
+    for (int k = 0; k < count; ++k) j.nodes[k] = c.positive_id("N" + std::to_string(k + 1));
+    if (kind == Kind::Spherical) {
+      c.require_zero("N3", "a third node of a spherical joint");
+      c.require_zero("N4", "a fourth node of a spherical joint");
+    }
+    c.require_zero("N5", "nodes N5, N6 (of joints with a third pair)");
+    c.require_zero("N6", "nodes N5, N6 (of joints with a third pair)");
+    j.rps = c.real("RPS");
+    if (j.rps < 0) throw c.error("RPS", "must not be negative");
+    if (j.rps == 0) j.rps = 1.0;
+    c.require_zero("DAMP", "damping of the joint's penalty springs");
+    j.pos = c.pos();
+    ctx.model.joints.push_back(std::move(j));
+  }
+}
+
 } // namespace crumple::io::keyword
