@@ -233,6 +233,18 @@ struct Spc {
   SourcePos pos;
 };
 
+/// *DEFINE_COORDINATE_NODES (three nodes at t = 0), _SYSTEM (origin, a point on x, a point in
+/// the x-y plane) and _VECTOR (the x axis and a vector in the x-y plane), fixed in space.
+struct CoordinateSystem {
+  enum class Kind { Nodes, System, Vector };
+  Id id = 0;
+  Kind kind = Kind::System;
+  std::array<Id, 3> nodes{}; ///< _NODES N1 N2 N3
+  int dir = 1;               ///< _NODES: the local axis along N1-N2 (1 x, 2 y, 3 z)
+  std::array<double, 9> v{}; ///< _SYSTEM: O, L, P; _VECTOR: x, v (6)
+  SourcePos pos;
+};
+
 /// *BOUNDARY_PRESCRIBED_MOTION_NODE / _SET / _RIGID.
 struct PrescribedMotion {
   Id target = 0;
@@ -532,6 +544,7 @@ struct Model {
   std::vector<Weld> welds;
   std::vector<PartMass> part_masses;
   std::vector<Joint> joints;
+  std::map<Id, CoordinateSystem> coordinate_systems;
   std::map<Id, AddErosion> add_erosion; ///< by MID
   std::map<Id, EquationOfState> eos;
   std::vector<RigidBodyMerge> rigid_body_merges;

@@ -397,9 +397,12 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
       const Vec3 v_before = m_all > 0.0 ? v_free - (h / m_all) * f : v_free;
       const Vec3 u{n.x[i] - setup_.mesh.x0[i], n.y[i] - setup_.mesh.y0[i],
                    n.z[i] - setup_.mesh.z0[i]};
-      const double along = prescribed_velocity(
-          bc.vad, *bc.curve, bc.sf, bc.birth, t_target, state_.time, h, dot(v_before, bc.dir),
-          to_full_step, to_full_step ? state_.dt_prev : state_.dt, dot(u, bc.dir));
+      // No curve: held along d (an SPC in a local coordinate system).
+      const double along =
+          bc.curve ? prescribed_velocity(bc.vad, *bc.curve, bc.sf, bc.birth, t_target, state_.time,
+                                         h, dot(v_before, bc.dir), to_full_step,
+                                         to_full_step ? state_.dt_prev : state_.dt, dot(u, bc.dir))
+                   : 0.0;
       const Vec3 v_bc = bc.dof == DofMotion::only_along_vector
                             ? along * bc.dir
                             : v_free + (along - dot(v_free, bc.dir)) * bc.dir;

@@ -397,6 +397,46 @@ Vec3 direction_of(const model::Model& model, const model::PrescribedMotion& pm) 
   return unit(Vec3{v.head[0] - v.tail[0], v.head[1] - v.tail[1], v.head[2] - v.tail[2]});
 }
 
+/// The axes (rows x, y, z) of a coordinate system at t = 0: x along the first direction, z
+/// normal to it and the second, y = z x x. _NODES with DIR Y or Z: N1-N2 is that axis, and the
+/// next one in turn (z or x) is in the plane of N3.
+Mat3 coordinate_axes(const model::CoordinateSystem& cs, const Mesh& mesh,
+                     const std::unordered_map<model::Id, Index>& index) {
+  using Kind = model::CoordinateSystem::Kind;
+  Vec3 first{}, second{};
+  if (cs.kind == Kind::Nodes) {
+    Vec3 p[3];
+    for (int k = 0; k < 3; ++k) {
+      const auto it = index.find(cs.nodes[k]);
+      if (it == index.end())
+        throw InputError(cs.pos, "N" + std::to_string(k + 1),
+                         "node " + std::to_string(cs.nodes[k]) + " is not defined");
+      p[k] = {mesh.x0[it->second], mesh.y0[it->second], mesh.z0[it->second]};
+    }
+    first = p[1] - p[0];
+    second = p[2] - p[0];
+  } else if (cs.kind == Kind::System) {
+    const Vec3 o{cs.v[0], cs.v[1], cs.v[2]};
+    first = Vec3{cs.v[3], cs.v[4], cs.v[5]} - o;
+    second = Vec3{cs.v[6], cs.v[7], cs.v[8]} - o;
+  } else {
+    first = {cs.v[0], cs.v[1], cs.v[2]};
+    second = {cs.v[3], cs.v[4], cs.v[5]};
+  }
+  const Vec3 n = cross(first, second);
+  if (!(norm(first) > 0.0) || !(norm(n) > 1e-12 * norm(first) * norm(second)))
+    throw InputError(cs.pos, "CID",
+                     "coordinate system " + std::to_string(cs.id) +
+                         ": its two directions are zero or parallel");
+  const Vec3 a = (1.0 / norm(first)) * first, c = (1.0 / norm(n)) * n, b = cross(c, a);
+  // DIR X: (a, b, c) = (x, y, z); Y: (y, z, x); Z: (z, x, y).
+  const int dir = cs.kind == Kind::Nodes ? cs.dir : 1;
+  Mat3 r{};
+  const Vec3 axes[3] = {a, b, c};
+  for (int k = 0; k < 3; ++k) r[(dir - 1 + k) % 3] = axes[k];
+  return r;
+}
+
 /// The tied nodes of one *CONTACT_TIED_* (or *CONTACT_SPOTWELD): the SURFA nodes `a`
 /// against the SURFB segments `b`. A slave node is tied within |SST| of a segment when SST or
 /// MST is negative, else within the larger of 0.6 times the sum of the slave's and the
@@ -734,10 +774,27 @@ Setup build_setup(const model::Model& model) {
         fixed_at.emplace(std::pair{i, 3 + d}, &pos);
     }
   }
+  std::vector<DofMotion> local_spcs;
   for (const auto& spc : model.spcs) {
     std::vector<Index> targets = spc.is_set
                                      ? node_set(model, s, spc.target, spc.pos, "NSID")
                                      : std::vector<Index>{node_of(s, spc.target, spc.pos, "NID")};
+    if (spc.cid != 0) {
+      // In a local system: each held local axis is a translation held along that direction.
+      const auto cs = model.coordinate_systems.find(spc.cid);
+      if (cs == model.coordinate_systems.end())
+        throw InputError(spc.pos, "CID",
+                         "coordinate system " + std::to_string(spc.cid) + " is not defined");
+      if (spc.dof[3] || spc.dof[4] || spc.dof[5])
+        throw InputError(spc.pos, "DOFRX",
+                         "rotations held in a local coordinate system are not supported");
+      const Mat3 axes = coordinate_axes(cs->second, mesh, s.node_index);
+      for (Index n : targets)
+        for (int d = 0; d < 3; ++d)
+          if (spc.dof[d])
+            local_spcs.push_back({n, DofMotion::along_vector, 0, nullptr, 1.0, 0.0, 1e28, axes[d]});
+      continue;
+    }
     for (Index n : targets) {
       for (int d = 0; d < dofs; ++d)
         if (spc.dof[d]) fixed_at.emplace(std::pair{n, d}, &spc.pos);
@@ -745,6 +802,7 @@ Setup build_setup(const model::Model& model) {
   }
   for (const auto& [nd, pos] : fixed_at)
     s.motions.push_back({nd.first, nd.second, 0, nullptr, 1.0, 0.0, 1e28});
+  s.motions.insert(s.motions.end(), local_spcs.begin(), local_spcs.end());
   // Prescribed nodal motions. LS-DYNA allows one motion per node and component at a time: a
   // second one whose birth-death window overlaps it, or one on a fixed component, is an error.
   std::map<std::pair<Index, int>, std::vector<const model::PrescribedMotion*>> prescribed_at;

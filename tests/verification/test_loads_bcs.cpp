@@ -239,3 +239,45 @@ TEST(LoadsAndMotion, NodalMotionAlongAVector) {
                 s.state().energy.ratio());
   }
 }
+
+TEST(LoadsAndMotion, SpcInALocalSystemMakesAnIncline) {
+  // A free elastic cube under gravity (-z), every node held along the local z axis of a system
+  // tilted by 30 degrees about y (*BOUNDARY_SPC_SET with CID): it slides as a rigid body down
+  // the incline, x_local(t) = -g sin(30) t^2 / 2, never leaving it. The same system written as
+  // *DEFINE_COORDINATE_VECTOR, _SYSTEM and _NODES (three nodes of its own) gives the same run.
+  const double g = 9810.0, th = M_PI / 6.0, t = 2e-3;
+  const double c = std::cos(th), s = std::sin(th);
+  std::ostringstream systems[3];
+  for (auto& sys : systems) sys.precision(17);
+  systems[0] << "*DEFINE_COORDINATE_VECTOR\n7," << c << ",0," << s << ",0,1,0\n";
+  systems[1] << "*DEFINE_COORDINATE_SYSTEM\n7,0,0,0," << c << ",0," << s << "\n0,1,0\n";
+  systems[2] << "*NODE\n91,5,5,5\n92," << 5 + c << ",5," << 5 + s << "\n93,5,6,5\n"
+             << "*DEFINE_COORDINATE_NODES\n7,91,92,93\n";
+  std::vector<std::vector<double>> finals;
+  for (auto& sys : systems) {
+    std::ostringstream d;
+    d.precision(17);
+    d << "*KEYWORD\n*CONTROL_TERMINATION\n"
+      << t << ",0\n"
+      << "*PART\ncube\n1,1,1\n*SECTION_SOLID\n1,1\n*MAT_ELASTIC\n1,7.85e-9,2.0e5,0.3\n"
+      << "*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n5,0,0,1\n6,1,0,1\n7,1,1,1\n8,0,1,1\n"
+      << "*ELEMENT_SOLID\n1,1,1,2,3,4,5,6,7,8\n"
+      << "*SET_NODE_LIST\n1\n1,2,3,4,5,6,7,8\n*BOUNDARY_SPC_SET\n1,7,0,0,1\n"
+      << "*DEFINE_CURVE\n1\n0," << g << "\n1," << g << "\n*LOAD_BODY_Z\n1\n"
+      << sys.str() << "*END\n";
+    solver::Solver sv(io::read_deck_string(d.str(), "incline.k"), {});
+    ASSERT_EQ(sv.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
+        << sv.error_message();
+    const auto& n = sv.state().nodes;
+    const auto i = sv.setup().node_index.at(7);
+    const double ux = n.x[i] - 1.0, uz = n.z[i] - 1.0;
+    const double along = c * ux + s * uz, normal = -s * ux + c * uz;
+    EXPECT_NEAR(along / (-0.5 * g * s * t * t), 1.0, 1e-9);
+    EXPECT_NEAR(normal, 0.0, 1e-12);
+    finals.push_back({n.x[i], n.y[i], n.z[i]});
+    std::printf("local SPC incline: along / (-g sin t^2 / 2) %.12f, off the plane %.1e\n",
+                along / (-0.5 * g * s * t * t), normal);
+  }
+  for (int k = 1; k < 3; ++k)
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(finals[k][d], finals[0][d], 1e-12);
+}

@@ -124,6 +124,7 @@ void read_hourglass(ReadContext& ctx, const Block& block);
 void read_define_curve(ReadContext& ctx, const Block& block);
 void read_define_vector(ReadContext& ctx, const Block& block);
 void read_define_box(ReadContext& ctx, const Block& block);
+void read_define_coordinate(ReadContext& ctx, const Block& block);
 void read_set_node_list(ReadContext& ctx, const Block& block);
 void read_set_node_list_generate(ReadContext& ctx, const Block& block);
 void read_set_part_list(ReadContext& ctx, const Block& block);

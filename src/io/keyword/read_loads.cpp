@@ -30,7 +30,7 @@ void read_boundary_spc(ReadContext& ctx, const Block& block) {
     spc.is_set = is_set;
     spc.target = c.positive_id(l[0].name);
     spc.cid = c.integer("CID");
-    if (spc.cid != 0) throw c.unsupported("CID", c.text("CID") + " (local coordinate system)");
+    if (spc.cid < 0) throw c.error("CID", "must not be negative");
     for (std::size_t i = 0; i < 6; ++i) {
       const std::string_view f = l[2 + i].name;
       const int v = c.integer(f);

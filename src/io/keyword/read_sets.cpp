@@ -426,4 +426,59 @@ void read_set_segment(ReadContext& ctx, const Block& block) {
   insert_unique(ctx.model.segment_sets, set.id, std::move(set), c, "SID", "segment set");
 }
 
+/// *DEFINE_COORDINATE_NODES `CID N1 N2 N3 FLAG DIR`, _SYSTEM `CID XO YO ZO XL YL ZL CIDL` and
+/// `XP YP ZP`, _VECTOR `CID XX YX ZX XV YV ZV NID`: systems fixed at their t = 0 position
+/// (FLAG 1, a CIDL and a NID, which move or nest them, are refused).
+void read_define_coordinate(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef nodes[] = {{"CID"}, {"N1"}, {"N2"}, {"N3"}, {"FLAG"}, {"DIR"}};
+  static constexpr FieldDef system1[] = {{"CID"}, {"XO"}, {"YO"}, {"ZO"},
+                                         {"XL"},  {"YL"}, {"ZL"}, {"CIDL"}};
+  static constexpr FieldDef system2[] = {{"XP"}, {"YP"}, {"ZP"}};
+  static constexpr FieldDef vector[] = {{"CID"}, {"XX"}, {"YX"}, {"ZX"},
+                                        {"XV"},  {"YV"}, {"ZV"}, {"NID"}};
+  using Kind = model::CoordinateSystem::Kind;
+  const Kind kind = block.base == "*DEFINE_COORDINATE_NODES"    ? Kind::Nodes
+                    : block.base == "*DEFINE_COORDINATE_SYSTEM" ? Kind::System
+                                                                : Kind::Vector;
+  CardStream cards(block);
+  if (block.has_option("TITLE")) cards.next_title();
+  while (cards.more()) {
+    model::CoordinateSystem cs;
+    cs.kind = kind;
+    const Layout layout = kind == Kind::Nodes    ? Layout(nodes)
+                          : kind == Kind::System ? Layout(system1)
+                                                 : Layout(vector);
+    const Card c = cards.next(layout);
+    cs.id = c.positive_id("CID");
+    cs.pos = c.pos();
+    if (kind == Kind::Nodes) {
+      for (int k = 0; k < 3; ++k) cs.nodes[k] = c.positive_id("N" + std::to_string(k + 1));
+      c.require_zero("FLAG", "a system that moves with its nodes");
+      const std::string d = c.text("DIR");
+      if (d.empty() || d == "X" || d == "x" || d == "1")
+        cs.dir = 1;
+      else if (d == "Y" || d == "y" || d == "2")
+        cs.dir = 2;
+      else if (d == "Z" || d == "z" || d == "3")
+        cs.dir = 3;
+      else
+        throw c.error("DIR", "must be X, Y or Z, got '" + d + "'");
+    } else if (kind == Kind::System) {
+      const char* f[] = {"XO", "YO", "ZO", "XL", "YL", "ZL"};
+      for (int k = 0; k < 6; ++k) cs.v[k] = c.real(f[k]);
+      c.require_zero("CIDL", "a system defined in another local system");
+      const Card p = cards.next(system2);
+      cs.v[6] = p.real("XP");
+      cs.v[7] = p.real("YP");
+      cs.v[8] = p.real("ZP");
+    } else {
+      const char* f[] = {"XX", "YX", "ZX", "XV", "YV", "ZV"};
+      for (int k = 0; k < 6; ++k) cs.v[k] = c.real(f[k]);
+      c.require_zero("NID", "a system that moves with a node");
+    }
+    insert_unique(ctx.model.coordinate_systems, cs.id, std::move(cs), c, "CID",
+                  "coordinate system");
+  }
+}
+
 } // namespace crumple::io::keyword

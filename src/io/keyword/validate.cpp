@@ -403,6 +403,14 @@ private:
         node_set_exists(s.target, s.pos, field);
       else
         node_exists(s.target, s.pos, field);
+      if (s.cid != 0 && !m_.coordinate_systems.contains(s.cid))
+        throw InputError(s.pos, s.is_set ? "CID of *BOUNDARY_SPC_SET" : "CID of *BOUNDARY_SPC_NODE",
+                         "coordinate system " + std::to_string(s.cid) +
+                             " is not defined (*DEFINE_COORDINATE_NODES, _SYSTEM, _VECTOR)");
+      if (s.cid != 0 && (s.dof[3] || s.dof[4] || s.dof[5]))
+        throw InputError(s.pos,
+                         s.is_set ? "DOFRX of *BOUNDARY_SPC_SET" : "DOFRX of *BOUNDARY_SPC_NODE",
+                         "rotations held in a local coordinate system are not supported");
       if (rigid.empty()) continue;
       const std::vector<Id> single{s.target};
       const std::vector<Id>& nodes = s.is_set ? m_.node_sets.at(s.target).nodes : single;

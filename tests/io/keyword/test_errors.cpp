@@ -302,7 +302,7 @@ TEST(DeckErrors, UnsupportedFields) {
       vp, "VP of *MAT_024", {"unsupported"});
   const std::string cid = "         1         3         1";
   expect_error(cube_deck("", "*BOUNDARY_SPC_NODE\n" + cid + "\n"), cid, "CID of *BOUNDARY_SPC_NODE",
-               {"unsupported"});
+               {"coordinate system 3 is not defined"});
   const std::string tssfac = "       0.0      -1.0";
   expect_error(cube_deck("", "*CONTROL_TIMESTEP\n" + tssfac + "\n"), tssfac,
                "TSSFAC of *CONTROL_TIMESTEP", {"unsupported"});
