@@ -143,7 +143,10 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
           fmt::format("RO {:g}  E {:g}  PR {:g}{}", m.ro, m.e, m.pr,
                       m.kind == MK::Elastic || m.kind == MK::Rigid ? ""
                       : m.kind == MK::PowerLawPlasticity ? fmt::format("  K {:g}  N {:g}", m.k, m.n)
-                                                         : fmt::format("  SIGY {:g}", m.sigy));
+                      : m.kind == MK::SimplifiedJohnsonCook
+                          ? fmt::format("  A {:g}  B {:g}  N {:g}  C {:g}  EPSO {:g}", m.jc_a,
+                                        m.jc_b, m.jc_n, m.jc_c, m.jc_eps0)
+                          : fmt::format("  SIGY {:g}", m.sigy));
     std::string erosion;
     if (const auto a = model.add_erosion.find(id); a != model.add_erosion.end()) {
       const auto& e = a->second;

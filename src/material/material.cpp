@@ -63,6 +63,17 @@ void Elastic::update(const Sym6& d, double dt, Sym6& s, Sym6&, History&) const {
 }
 
 double J2Plasticity::yield_stress(double eps_p, double& slope) const {
+  if (johnson_cook()) {
+    // A + B eps^N (its slope taken at eps >= 1e-9, finite for N < 1), capped at SIGMAX.
+    const double e = std::max(eps_p, 1e-9);
+    double s = jc_a + (eps_p > 0.0 ? jc_b * std::pow(eps_p, jc_n) : 0.0);
+    slope = jc_b > 0.0 ? jc_n * jc_b * std::pow(e, jc_n - 1.0) : 0.0;
+    if (jc_sigmax > 0.0 && s >= jc_sigmax) {
+      s = jc_sigmax;
+      slope = 0.0;
+    }
+    return s;
+  }
   if (power_k > 0.0) {
     const double e = power_eps0 + eps_p;
     const double s = power_k * std::pow(e, power_n);
@@ -91,14 +102,28 @@ void J2Plasticity::update(const Sym6& d, double dt, Sym6& s, Sym6& back, History
   const double q = std::sqrt(1.5 * ddot(xi, xi));
 
   double rate_factor = 1.0;
-  if (cs_c > 0.0 && cs_p > 0.0) {
+  if ((cs_c > 0.0 && cs_p > 0.0) || (johnson_cook() && jc_c != 0.0)) {
     // Effective total strain rate sqrt(2/3 D':D').
     const Sym6 dd = deviator(d);
     const double rate = std::sqrt(2.0 / 3.0 * ddot(dd, dd));
-    rate_factor += std::pow(rate / cs_c, 1.0 / cs_p);
+    if (johnson_cook())
+      rate_factor += jc_c * std::log(std::max(rate / jc_eps0, 1.0));
+    else
+      rate_factor += std::pow(rate / cs_c, 1.0 / cs_p);
   }
+  // The flow stress with the rate factor, capped at SIGSAT (MAT_098).
+  auto flow = [&](double eps, double& dslope) {
+    double sl;
+    double s = rate_factor * yield_stress(eps, sl);
+    dslope = rate_factor * sl;
+    if (jc_sigsat > 0.0 && s >= jc_sigsat) {
+      s = jc_sigsat;
+      dslope = 0.0;
+    }
+    return s;
+  };
   double slope;
-  double sy = rate_factor * yield_stress(h.eps_p, slope);
+  double sy = flow(h.eps_p, slope);
   if (q <= sy) return;
 
   // Consistency: q - (3G + H_kin) de - sigma_y(eps_p + de) = 0, H_kin = (1 - beta) E_p the
@@ -109,9 +134,9 @@ void J2Plasticity::update(const Sym6& d, double dt, Sym6& s, Sym6& back, History
   double de = 0.0;
   for (int it = 0; it < 50; ++it) {
     const double f = q - (g3 + h_kin) * de - sy;
-    const double step = f / (g3 + h_kin + rate_factor * slope);
+    const double step = f / (g3 + h_kin + slope);
     de = std::max(0.0, de + step);
-    sy = rate_factor * yield_stress(h.eps_p + de, slope);
+    sy = flow(h.eps_p + de, slope);
     if (std::abs(step) <= 1e-13 * de) break;
   }
   // Return: s = s* - 3G de xi/q; alpha += (1 - beta) E_p de xi/q.

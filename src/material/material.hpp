@@ -74,6 +74,11 @@ struct J2Plasticity {
   /// Power-law hardening (MAT_018): sigma_y = power_k (power_eps0 + eps_p)^power_n when
   /// power_k > 0 (then sigy, hardening and the curve are unused).
   double power_k = 0, power_n = 0, power_eps0 = 0;
+  /// Simplified Johnson-Cook (MAT_098) when jc_b > 0 or jc_a > 0: sigma_y = min(min(A + B
+  /// eps_p^N, SIGMAX) (1 + C ln max(rate / EPSO, 1)), SIGSAT), rate the effective total strain
+  /// rate (VP 0); 0 for SIGMAX or SIGSAT: no limit.
+  double jc_a = 0, jc_b = 0, jc_n = 0, jc_c = 0, jc_eps0 = 1, jc_sigmax = 0, jc_sigsat = 0;
+  bool johnson_cook() const { return jc_a > 0.0 || jc_b > 0.0; }
   /// Failure (erosion): the effective plastic strain at which a point fails (0: never), and the
   /// stable step below which an element is deleted (MAT_024 TDEL; 0: never).
   double fail = 0, tdel = 0;

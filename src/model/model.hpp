@@ -107,6 +107,7 @@ enum class MaterialKind {
   PlasticKinematic,
   PiecewiseLinearPlasticity,
   PowerLawPlasticity,
+  SimplifiedJohnsonCook, ///< *MAT_SIMPLIFIED_JOHNSON_COOK (098)
   Rigid,
   SpringElastic,          ///< *MAT_SPRING_ELASTIC (S01): K
   DamperViscous,          ///< *MAT_DAMPER_VISCOUS (S02): DC
@@ -134,6 +135,8 @@ struct Material {
   double tdel = 0;     ///< MAT_024 TDEL: an element whose stable step falls below it is deleted
   double k = 0, n = 0; ///< MAT_018 strength coefficient and hardening exponent; S01: K
   double dc = 0;       ///< S02 damping constant
+  /// MAT_098: A, B, N, C, EPSO (0 -> 1), SIGMAX, SIGSAT (0: none); PSFAIL is `fail`.
+  double jc_a = 0, jc_b = 0, jc_n = 0, jc_c = 0, jc_eps0 = 1, jc_sigmax = 0, jc_sigsat = 0;
   /// MAT_009: pressure cutoff PC (<= 0), dynamic viscosity MU, erosion at the relative volumes
   /// TEROD (tension) and CEROD (compression), 0 not used.
   double pc = 0, viscosity = 0, terod = 0, cerod = 0;

@@ -51,6 +51,16 @@ material::Law make_law(const model::Material& m, const model::Model& model) {
                                    : std::pow(m.sigy / m.k, 1.0 / m.n);
     j.sigy = j.power_k * std::pow(j.power_eps0, j.power_n);
     return j;
+  case model::MaterialKind::SimplifiedJohnsonCook:
+    j.jc_a = m.jc_a;
+    j.jc_b = m.jc_b;
+    j.jc_n = m.jc_n;
+    j.jc_c = m.jc_c;
+    j.jc_eps0 = m.jc_eps0;
+    j.jc_sigmax = m.jc_sigmax;
+    j.jc_sigsat = m.jc_sigsat;
+    j.sigy = m.jc_a;
+    return j;
   case model::MaterialKind::PiecewiseLinearPlasticity:
     if (m.lcss != 0) {
       const auto& c = model.curves.at(m.lcss);

@@ -408,3 +408,50 @@ TEST(Erosion, NullMaterialPlaneWave) {
               ratio, s.state().energy.ratio(),
               s.state().energy.hourglass / std::max(1e-300, s.state().energy.internal));
 }
+
+TEST(Erosion, SimplifiedJohnsonCookHardeningRateAndFailure) {
+  // *MAT_SIMPLIFIED_JOHNSON_COOK (A 300, B 400 MPa, N 0.3), the cube pulled: under uniaxial
+  // stress ln(lambda) = sigma / E + eps_p with sigma = (A + B eps_p^N) (1 + C ln(rate / EPSO)).
+  // With EPSO above the rate there is no rate effect; with C 0.02 and EPSO 1/s the factor is
+  // 1 + 0.02 ln(rate) (the rate sqrt(2/3 D':D') is v / L in plastic flow). SIGMAX
+  // caps the hardening; PSFAIL 0.12 deletes the cube within one step of its closed-form time.
+  const double A = 300.0, B = 400.0, N = 0.3, v = 1000.0;
+  auto stress_at = [&](double log_strain, double factor, double cap) {
+    double s = A;
+    for (int it = 0; it < 200; ++it) {
+      const double ep = std::max(0.0, log_strain - s / kE);
+      s = std::min(A + B * std::pow(ep, N), cap) * factor;
+    }
+    return s;
+  };
+  struct Case {
+    double c, eps0, sigmax, factor;
+  };
+  // At lambda = 1.1 the rate is v / (1.1 L): 909 /s.
+  for (const Case& k : {Case{0.02, 1e5, 0, 1.0}, Case{0.02, 1.0, 0, 1.0 + 0.02 * std::log(v / 1.1)},
+                        Case{0, 1.0, 450.0, 1.0}}) {
+    const std::string mat =
+        fmt::format("*MAT_SIMPLIFIED_JOHNSON_COOK\n1,{},{},0.3\n{},{},{},{},0,{},0,{}\n", kRho, kE,
+                    A, B, N, k.c, k.sigmax, k.eps0);
+    const double t = 0.1 / v; // lambda = 1.1
+    solver::Solver s(io::read_deck_string(cube_in_tension(mat, v, t), "jc.k"), {});
+    ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
+        << s.error_message();
+    const double sigma = s.state().blocks[0].stress.at(0, 2);
+    const double ref =
+        stress_at(std::log(1.0 + v * s.state().time), k.factor, k.sigmax > 0 ? k.sigmax : 1e30);
+    EXPECT_NEAR(sigma / ref, 1.0, 5e-3);
+    std::printf("simplified Johnson-Cook (C %g, EPSO %g, SIGMAX %g): sigma / closed form %.5f\n",
+                k.c, k.eps0, k.sigmax, sigma / ref);
+  }
+  const double psfail = 0.12;
+  const std::string mat = fmt::format("*MAT_SIMPLIFIED_JOHNSON_COOK\n1,{},{},0.3\n{},{},{},0,{}\n",
+                                      kRho, kE, A, B, N, psfail);
+  const double sf = A + B * std::pow(psfail, N);
+  const double t_f = (std::exp(psfail + sf / kE) - 1.0) / v;
+  const FailureRun r =
+      run_until_failure(io::read_deck_string(cube_in_tension(mat, v, 1.2 * t_f), "jc_fail.k"));
+  EXPECT_EQ(r.failed, 1u);
+  EXPECT_GE(r.t_fail, t_f - 1e-9 * t_f);
+  EXPECT_LE(r.t_fail, t_f + r.dt);
+}

@@ -113,6 +113,7 @@ void read_mat_piecewise_linear_plasticity(ReadContext& ctx, const Block& block);
 void read_mat_rigid(ReadContext& ctx, const Block& block);
 void read_mat_add_erosion(ReadContext& ctx, const Block& block);
 void read_mat_null(ReadContext& ctx, const Block& block);
+void read_mat_simplified_johnson_cook(ReadContext& ctx, const Block& block);
 void read_eos_linear_polynomial(ReadContext& ctx, const Block& block);
 void read_eos_tabulated(ReadContext& ctx, const Block& block);
 void read_mat_spring_elastic(ReadContext& ctx, const Block& block);

@@ -424,4 +424,35 @@ void read_eos_tabulated(ReadContext& ctx, const Block& block) {
   insert_unique(ctx.model.eos, e.id, std::move(e), c, "EOSID", "equation of state");
 }
 
+/// Card 1 `MID RO E PR VP`, card 2 `A B N C PSFAIL SIGMAX SIGSAT EPSO`: VP 0 (rate from the
+/// total strain rate) only; PSFAIL is the effective plastic strain at failure (0 or >= 1e17:
+/// none); EPSO 0 is read as 1.
+void read_mat_simplified_johnson_cook(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef card1[] = {{"MID"}, {"RO"}, {"E"}, {"PR"}, {"VP"}};
+  static constexpr FieldDef card2[] = {{"A"},      {"B"},      {"N"},      {"C"},
+                                       {"PSFAIL"}, {"SIGMAX"}, {"SIGSAT"}, {"EPSO"}};
+  CardStream cards(block);
+  std::string title = optional_title(cards, block);
+  const Card c = cards.next(card1);
+  model::Material m =
+      read_common(block, c, std::move(title), model::MaterialKind::SimplifiedJohnsonCook);
+  if (c.real("VP") != 0) throw c.unsupported("VP", c.text("VP") + " (viscoplastic rate form)");
+  const Card k = cards.next(card2);
+  m.jc_a = k.real("A");
+  m.jc_b = k.real("B");
+  m.jc_n = k.real("N");
+  m.jc_c = k.real("C");
+  if (!(m.jc_a > 0)) throw k.error("A", "the yield stress A must be positive");
+  if (m.jc_b < 0 || m.jc_n < 0)
+    throw k.error(m.jc_b < 0 ? "B" : "N", "hardening B and N must not be negative");
+  const double psfail = k.real("PSFAIL");
+  m.fail = psfail > 0 && psfail < 1e17 ? psfail : 0.0;
+  m.jc_sigmax = k.real("SIGMAX") >= 1e28 ? 0.0 : k.real("SIGMAX");
+  m.jc_sigsat = k.real("SIGSAT") >= 1e28 ? 0.0 : k.real("SIGSAT");
+  m.jc_eps0 = k.real("EPSO") > 0 ? k.real("EPSO") : 1.0;
+  m.sigy = m.jc_a;
+  cards.expect_end();
+  add_material(ctx, std::move(m), c);
+}
+
 } // namespace crumple::io::keyword

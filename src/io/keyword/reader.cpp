@@ -55,6 +55,8 @@ constexpr KeywordEntry keyword_table[] = {
     {"*MAT_020", "TITLE", read_mat_rigid},
     {"*MAT_ADD_EROSION", "TITLE", read_mat_add_erosion},
     {"*MAT_NULL", "TITLE", read_mat_null},
+    {"*MAT_SIMPLIFIED_JOHNSON_COOK", "TITLE", read_mat_simplified_johnson_cook},
+    {"*MAT_098", "TITLE", read_mat_simplified_johnson_cook},
     {"*MAT_009", "TITLE", read_mat_null},
     {"*EOS_LINEAR_POLYNOMIAL", "TITLE", read_eos_linear_polynomial},
     {"*EOS_001", "TITLE", read_eos_linear_polynomial},

@@ -265,7 +265,9 @@ private:
                            num(mat.eps[i - 1]) + ", EPS" + std::to_string(i + 1) + " = " +
                            num(mat.eps[i]) + ")");
       }
-      if (mat.kind == MaterialKind::PowerLawPlasticity) continue; // checked where read
+      if (mat.kind == MaterialKind::PowerLawPlasticity ||
+          mat.kind == MaterialKind::SimplifiedJohnsonCook)
+        continue; // checked where read
       const bool bilinear = !piecewise || (mat.lcss == 0 && mat.eps.empty());
       if (bilinear && mat.sigy <= 0)
         throw fail("SIGY", "yield stress must be positive, got " + num(mat.sigy));
