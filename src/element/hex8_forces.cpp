@@ -120,15 +120,7 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
       }
       double lg[3][3];
       hex8_velocity_gradient(v, bm, degenerate ? 1.0 / k.vol_mid[l] : 1.0, lg);
-      k.d[0][l] = lg[0][0];
-      k.d[1][l] = lg[1][1];
-      k.d[2][l] = lg[2][2];
-      k.d[3][l] = 0.5 * (lg[0][1] + lg[1][0]);
-      k.d[4][l] = 0.5 * (lg[1][2] + lg[2][1]);
-      k.d[5][l] = 0.5 * (lg[2][0] + lg[0][2]);
-      k.w[0][l] = 0.5 * (lg[0][1] - lg[1][0]);
-      k.w[1][l] = 0.5 * (lg[1][2] - lg[2][1]);
-      k.w[2][l] = 0.5 * (lg[2][0] - lg[0][2]);
+      store_rates(lg, k.d, k.w, l);
     }
 
     // Objective stress update: sigma_rot = R sigma^n R^T (and the law's tensor variables), then
@@ -143,15 +135,12 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
         apply_erosion_criteria(controls.erosion, lanes, stress, st.material.batch(bt), plastic,
                                k.ok, failed, k.unapplied, red,
                                [&](int l, double(&eps)[3], double& j) {
-                                 const std::int32_t* cn = &conn[8 * (e0 + l)];
-                                 double x0[8][3], b0[8][3];
-                                 for (int a = 0; a < 8; ++a) {
-                                   x0[a][0] = n.x0[cn[a]];
-                                   x0[a][1] = n.y0[cn[a]];
-                                   x0[a][2] = n.z0[cn[a]];
-                                 }
-                                 const double v0 = hex8_volume_derivatives(x0, b0);
-                                 mean_log_strains(k.x[l], b0, v0, eps, j);
+                                 element_log_strains<8>(
+                                     &conn[8 * (e0 + l)], n,
+                                     [](const double(&x0)[8][3], double(&b0)[8][3]) {
+                                       return hex8_volume_derivatives(x0, b0);
+                                     },
+                                     eps, j);
                                });
     }
 
@@ -200,17 +189,7 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
       }
 
       // f_iI = -(sigma_ij - q delta_ij) b_jI   (b = V B)
-      const double s0 = stress[0 * kLanes + l], s1 = stress[1 * kLanes + l];
-      const double s2 = stress[2 * kLanes + l], s3 = stress[3 * kLanes + l];
-      const double s4 = stress[4 * kLanes + l], s5 = stress[5 * kLanes + l];
-      const double sxx = s0 - q, syy = s1 - q, szz = s2 - q;
-      // (explicit fused multiply-adds here and below: the rounding is the source's, whatever
-      // the compiler and the machine; the build forbids implicit contraction)
-      for (int a = 0; a < 8; ++a) {
-        f[a][0] = -std::fma(sxx, b[a][0], std::fma(s3, b[a][1], s5 * b[a][2]));
-        f[a][1] = -std::fma(s3, b[a][0], std::fma(syy, b[a][1], s4 * b[a][2]));
-        f[a][2] = -std::fma(s5, b[a][0], std::fma(s4, b[a][1], szz * b[a][2]));
-      }
+      stress_corner_forces(stress, l, q, b, f);
 
       // Hourglass control (Flanagan & Belytschko 1981): rates qdot_im = sum_I v_iI gamma_mI.
       if (qh > 0.0) {

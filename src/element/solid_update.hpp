@@ -88,6 +88,35 @@ void update_solid_points(const Law& law, int lanes, double dt, const SolidPointB
       }
 }
 
+/// D (Voigt) and W (xy, yz, zx) of lane l from the velocity gradient L.
+inline void store_rates(const double (&lg)[3][3], double (*d)[kLanes], double (*w)[kLanes], int l) {
+  d[0][l] = lg[0][0];
+  d[1][l] = lg[1][1];
+  d[2][l] = lg[2][2];
+  d[3][l] = 0.5 * (lg[0][1] + lg[1][0]);
+  d[4][l] = 0.5 * (lg[1][2] + lg[2][1]);
+  d[5][l] = 0.5 * (lg[2][0] + lg[0][2]);
+  w[0][l] = 0.5 * (lg[0][1] - lg[1][0]);
+  w[1][l] = 0.5 * (lg[1][2] - lg[2][1]);
+  w[2][l] = 0.5 * (lg[2][0] - lg[0][2]);
+}
+
+/// Corner forces f_a = -(sigma - q I) b_a of lane l's stress (batch layout) with the volume
+/// derivatives b, into f[a][i]. (Explicit fused multiply-adds: the rounding is the source's,
+/// whatever the compiler and the machine; the build forbids implicit contraction.)
+template <int N>
+void stress_corner_forces(const double* stress, int l, double q, const double (&b)[N][3],
+                          double (&f)[N][3]) {
+  const double sxx = stress[0 * kLanes + l] - q, syy = stress[1 * kLanes + l] - q;
+  const double szz = stress[2 * kLanes + l] - q, s3 = stress[3 * kLanes + l];
+  const double s4 = stress[4 * kLanes + l], s5 = stress[5 * kLanes + l];
+  for (int a = 0; a < N; ++a) {
+    f[a][0] = -std::fma(sxx, b[a][0], std::fma(s3, b[a][1], s5 * b[a][2]));
+    f[a][1] = -std::fma(s3, b[a][0], std::fma(syy, b[a][1], s4 * b[a][2]));
+    f[a][2] = -std::fma(s5, b[a][0], std::fma(s4, b[a][1], szz * b[a][2]));
+  }
+}
+
 /// Principal logarithmic strains (ascending) and volume ratio J of the element's mean
 /// deformation gradient F = (1 / V0) sum_a x_a (x) b0_a, b0 the volume derivatives at the
 /// reference positions (exact mean of F over the element).
@@ -111,6 +140,24 @@ void mean_log_strains(const double (&x)[N][3], const double (&b0)[N][3], double 
   double lam[3];
   symmetric3_eigenvalues(cm[0], cm[1], cm[2], cm[3], cm[4], cm[5], lam);
   for (int k = 0; k < 3; ++k) eps[k] = 0.5 * std::log(std::max(lam[k], 1e-300));
+}
+
+/// mean_log_strains of the element with nodes cn (N of them), gathering its current and
+/// reference positions; `derivatives(x0, b0)` gives the reference volume derivatives and volume.
+template <int N, class Derivatives>
+void element_log_strains(const std::int32_t* cn, const NodalFields& n,
+                         const Derivatives& derivatives, double (&eps)[3], double& j) {
+  double x[N][3], x0[N][3], b0[N][3];
+  for (int a = 0; a < N; ++a) {
+    x[a][0] = n.x[cn[a]];
+    x[a][1] = n.y[cn[a]];
+    x[a][2] = n.z[cn[a]];
+    x0[a][0] = n.x0[cn[a]];
+    x0[a][1] = n.y0[cn[a]];
+    x0[a][2] = n.z0[cn[a]];
+  }
+  const double v0 = derivatives(x0, b0);
+  mean_log_strains(x, b0, v0, eps, j);
 }
 
 /// *MAT_ADD_EROSION: the lanes of batch bt still in the model whose point meets `criteria`

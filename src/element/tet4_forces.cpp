@@ -80,15 +80,7 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
       for (int a = 0; a < 4; ++a)
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) lg[i][j] += v[a][i] * bm[a][j] * inv;
-      k.d[0][l] = lg[0][0];
-      k.d[1][l] = lg[1][1];
-      k.d[2][l] = lg[2][2];
-      k.d[3][l] = 0.5 * (lg[0][1] + lg[1][0]);
-      k.d[4][l] = 0.5 * (lg[1][2] + lg[2][1]);
-      k.d[5][l] = 0.5 * (lg[2][0] + lg[0][2]);
-      k.w[0][l] = 0.5 * (lg[0][1] - lg[1][0]);
-      k.w[1][l] = 0.5 * (lg[1][2] - lg[2][1]);
-      k.w[2][l] = 0.5 * (lg[2][0] - lg[0][2]);
+      store_rates(lg, k.d, k.w, l);
     }
 
     double* stress = st.stress.batch(bt);
@@ -101,21 +93,12 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
         apply_erosion_criteria(controls.erosion, lanes, stress, st.material.batch(bt), plastic,
                                k.ok, failed, k.unapplied, red,
                                [&](int l, double(&eps)[3], double& j) {
-                                 const std::int32_t* cn = &conn[4 * (e0 + l)];
-                                 double x[4][3];
-                                 for (int a = 0; a < 4; ++a) {
-                                   x[a][0] = n.x[cn[a]];
-                                   x[a][1] = n.y[cn[a]];
-                                   x[a][2] = n.z[cn[a]];
-                                 }
-                                 double x0[4][3], b0[4][3];
-                                 for (int a = 0; a < 4; ++a) {
-                                   x0[a][0] = n.x0[cn[a]];
-                                   x0[a][1] = n.y0[cn[a]];
-                                   x0[a][2] = n.z0[cn[a]];
-                                 }
-                                 const double v0 = tet4_volume_derivatives(x0, b0);
-                                 mean_log_strains(x, b0, v0, eps, j);
+                                 element_log_strains<4>(
+                                     &conn[4 * (e0 + l)], n,
+                                     [](const double(&x0)[4][3], double(&b0)[4][3]) {
+                                       return tet4_volume_derivatives(x0, b0);
+                                     },
+                                     eps, j);
                                });
     }
 
@@ -155,14 +138,10 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
         red.dt_min = dt_e;
         red.dt_element = static_cast<std::int64_t>(e);
       }
-      const double sxx = stress[0 * kLanes + l] - q, syy = stress[1 * kLanes + l] - q;
-      const double szz = stress[2 * kLanes + l] - q, s3 = stress[3 * kLanes + l];
-      const double s4 = stress[4 * kLanes + l], s5 = stress[5 * kLanes + l];
-      for (int a = 0; a < 4; ++a) {
-        out[3 * a + 0] = -std::fma(sxx, b[a][0], std::fma(s3, b[a][1], s5 * b[a][2]));
-        out[3 * a + 1] = -std::fma(s3, b[a][0], std::fma(syy, b[a][1], s4 * b[a][2]));
-        out[3 * a + 2] = -std::fma(s5, b[a][0], std::fma(s4, b[a][1], szz * b[a][2]));
-      }
+      double f[4][3];
+      stress_corner_forces(stress, l, q, b, f);
+      for (int a = 0; a < 4; ++a)
+        for (int i = 0; i < 3; ++i) out[3 * a + i] = f[a][i];
     }
   }
   return red;
