@@ -102,7 +102,7 @@ ElementState make_element_state(ElementType t, const material::Law& law,
     for (std::size_t e = 0; e < count && e < thickness.size(); ++e)
       s.thickness.at(e, 0) = thickness[e];
   }
-  if (material::can_fail(law) || controls.erosion.any() ||
+  if (material::can_fail(law) || controls.erosion.any() || shell.erosion.any() ||
       (controls.erode && t != ElementType::Shell4))
     s.failed = BatchedArray(count, 1);
   return s;

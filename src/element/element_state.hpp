@@ -75,6 +75,10 @@ struct ShellControls {
   double shrf = 1.0;                         ///< transverse shear correction factor SHRF
   bool thickness_update = false;             ///< ISTUPD: thickness follows the membrane strain
   HourglassControl hourglass;                ///< QH scales the Belytschko-Tsay hourglass
+  /// *MAT_ADD_EROSION (stress and plastic strain criteria): a shell is deleted once `numfip`
+  /// of its points through the thickness meet them (negative: that percentage of them).
+  ErosionCriteria erosion;
+  int numfip = 1;
   /// Positions in [-1, 1] (bottom to top) and weights (sum 2) of the nip points.
   std::array<double, kMaxThicknessPoints> zeta{}, weight{};
   /// Sets zeta and weight for nip and rule.

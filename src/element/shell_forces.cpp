@@ -286,11 +286,34 @@ ElementReduction forces(const Law& law, const ShellControls& sc, std::span<const
       }
     }
 
+    // *MAT_ADD_EROSION: deleted once NUMFIP points meet the criteria (plane-stress invariants).
+    if (failed && dt > 0.0 && sc.erosion.any()) {
+      const int need = sc.numfip > 0
+                           ? sc.numfip
+                           : std::max(1, static_cast<int>(std::ceil(-sc.numfip * nip / 100.0)));
+      for (int l = 0; l < lanes; ++l) {
+        if (!r.ok[l] || r.dead[l]) continue;
+        int count = 0;
+        for (int g = 0; g < nip; ++g) {
+          Sym6 sg;
+          for (int q = 0; q < 6; ++q) sg[q] = stress[(6 * g + q) * kLanes + l];
+          const double eps_p = plastic >= 0 ? state[(g * nsv + plastic) * kLanes + l] : 0.0;
+          const double no_strain[3] = {0, 0, 0};
+          if (sc.erosion.met(sg, eps_p, no_strain, 1.0) >= sc.erosion.ncs) ++count;
+        }
+        if (count >= need) {
+          failed[l] = 1.0;
+          ++red.failed;
+          r.dead[l] = true;
+          red.d_internal -= r.unapplied[l];
+        }
+      }
+    }
     // Failure once every point through the thickness has reached the failure strain: the
     // shell is deleted now.
     if (failed && fail > 0.0 && plastic >= 0 && dt > 0.0)
       for (int l = 0; l < lanes; ++l) {
-        if (!r.ok[l]) continue;
+        if (!r.ok[l] || r.dead[l]) continue;
         bool all = true;
         for (int g = 0; g < nip && all; ++g) all = state[(g * nsv + plastic) * kLanes + l] >= fail;
         if (all) {

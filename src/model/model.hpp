@@ -168,6 +168,7 @@ struct AddErosion {
   double mxpres = 0, mnpres = 0, sigp1 = 0, sigvm = 0, effeps = 0;
   double mxeps = 0, mneps = 0, voleps = 0, epssh = 0;
   int ncs = 1;
+  int numfip = 1; ///< shells: points that must fail (negative: a percentage); 0 read as 1
   SourcePos pos;
 };
 

@@ -663,7 +663,18 @@ Setup build_setup(const model::Model& model) {
     b.controls.erode = model.timestep.erode == 1 && !pe.shell && !pe.discrete && !b.rigid;
     if (const auto ae = model.add_erosion.find(part.mid); ae != model.add_erosion.end()) {
       const model::AddErosion& a = ae->second;
-      if (pe.shell || pe.discrete || b.rigid)
+      if (pe.shell && !b.rigid) {
+        const element::ErosionCriteria e{a.mxpres, a.mnpres, a.sigp1,  a.sigvm, a.effeps,
+                                         a.mxeps,  a.mneps,  a.voleps, a.epssh, a.ncs};
+        if (e.strains())
+          throw InputError(a.pos, "MXEPS",
+                           "*MAT_ADD_EROSION of material " + std::to_string(part.mid) +
+                               " on the shells of part " + std::to_string(pid) +
+                               ": strain criteria (MXEPS, MNEPS, VOLEPS, EPSSH) are supported on "
+                               "solids only");
+        b.shell.erosion = e;
+        b.shell.numfip = a.numfip;
+      } else if (pe.shell || pe.discrete || b.rigid)
         throw InputError(a.pos, "MID",
                          "*MAT_ADD_EROSION of material " + std::to_string(part.mid) + " on part " +
                              std::to_string(pid) + ": erosion criteria are " +

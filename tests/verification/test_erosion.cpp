@@ -455,3 +455,49 @@ TEST(Erosion, SimplifiedJohnsonCookHardeningRateAndFailure) {
   EXPECT_GE(r.t_fail, t_f - 1e-9 * t_f);
   EXPECT_LE(r.t_fail, t_f + r.dt);
 }
+
+TEST(Erosion, AddErosionOnShells) {
+  // The shell of ShellFailsWhenEveryPointThroughTheThicknessHas with *MAT_ADD_EROSION EFFEPS
+  // 0.1 instead of FAIL: pulled straight, all points reach it together and the shell is
+  // deleted within one step of t_f; with bending, NUMFIP 1 deletes it as soon as its top point
+  // has (its bottom point still below), NUMFIP 3 (all three) once the bottom point has too.
+  const double v = 1000.0, eps_f = 0.1, L = 10.0, etan = 2000.0;
+  const double t_f = failure_time(L, v, eps_f, etan);
+  for (const int numfip : {1, 3}) {
+    for (const bool bending : {false, true}) {
+      std::string d = "*KEYWORD\n*CONTROL_TERMINATION\n" + fmt::format("{:.10g},0\n", 1.5 * t_f);
+      d += "*PART\nsquare\n1,1,1\n*SECTION_SHELL\n1,2,1.0,3\n1.0,1.0,1.0,1.0\n";
+      d += fmt::format("*MAT_PIECEWISE_LINEAR_PLASTICITY\n1,{},{},0.3,{},{}\n0,0\n", kRho, kE,
+                       kSigy, etan);
+      d += fmt::format("*MAT_ADD_EROSION\n1,0,0,0,{},0,{}\n", eps_f, numfip);
+      d += "*NODE\n1,0,0,0,7,7\n2,10,0,0,5,0\n3,10,10,0,3,0\n4,0,10,0,6,7\n";
+      d += "*ELEMENT_SHELL\n1,1,1,2,3,4\n";
+      d += fmt::format("*DEFINE_CURVE\n1\n0,{0}\n1,{0}\n*DEFINE_CURVE\n2\n0,200\n1,200\n", v);
+      d += "*SET_NODE_LIST\n2\n2,3\n*BOUNDARY_PRESCRIBED_MOTION_SET\n2,1,0,1\n";
+      if (bending) d += "2,6,0,2\n";
+      double bottom_at_failure = 0.0, top_at_failure = 0.0;
+      auto watch = [&](const solver::Solver& sv, bool) {
+        const auto& b = sv.state().blocks[0];
+        if (sv.failed_elements() == 0) {
+          bottom_at_failure = b.material.at(0, 0);
+          top_at_failure = b.material.at(0, 2 * (b.material.width() / 3));
+        }
+      };
+      const FailureRun r = run_until_failure(io::read_deck_string(d, "add_shell.k"), watch);
+      EXPECT_EQ(r.failed, 1u);
+      EXPECT_LT(r.balance, 1e-3);
+      if (!bending) {
+        EXPECT_GE(r.t_fail, t_f - r.dt);
+        EXPECT_LE(r.t_fail, t_f + r.dt);
+      } else if (numfip == 1) {
+        EXPECT_LT(bottom_at_failure, eps_f) << "deleted when its first point failed";
+      } else {
+        EXPECT_GT(top_at_failure, eps_f) << "alive until its last point failed";
+      }
+      std::printf("shell *MAT_ADD_EROSION NUMFIP %d (%s): t_fail / t_f %.5f; points' strains "
+                  "the step before, bottom %.4f top %.4f\n",
+                  numfip, bending ? "tension and bending" : "tension", r.t_fail / t_f,
+                  bottom_at_failure, top_at_failure);
+    }
+  }
+}

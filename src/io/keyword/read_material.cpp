@@ -303,8 +303,9 @@ void read_mat_add_erosion(ReadContext& ctx, const Block& block) {
   a.effeps = value(c, "EFFEPS");
   a.voleps = value(c, "VOLEPS");
   const double numfip = value(c, "NUMFIP");
-  if (numfip != 0 && numfip != 1)
-    throw c.unsupported("NUMFIP", c.text("NUMFIP") + " (points of a shell that must fail)");
+  if (numfip != std::floor(numfip) || numfip < -100)
+    throw c.error("NUMFIP", "must be a count of points, or a percentage as a negative number");
+  a.numfip = numfip == 0 ? 1 : static_cast<int>(numfip);
   const double ncs = value(c, "NCS");
   if (ncs < 0 || ncs != std::floor(ncs))
     throw c.error("NCS", "must be a count of criteria, got '" + c.text("NCS") + "'");
