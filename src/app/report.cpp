@@ -163,13 +163,16 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
                m.tdel > 0.0 ? fmt::format("  deleted below step {:g}", m.tdel) : "", erosion);
   }
   for (const auto& [id, e] : model.eos)
-    fmt::print(out, "  EOS {:>2} {:<36} {}\n", id, e.keyword,
-               e.tabulated
-                   ? fmt::format("GAMA {:g}  E0 {:g}  V0 {:g}, {} points", e.gamma, e.e0, e.v0,
-                                 e.ev.size())
-                   : fmt::format("C0-C6 {:g} {:g} {:g} {:g} {:g} {:g} {:g}  E0 {:g}  V0 {:g}",
-                                 e.c[0], e.c[1], e.c[2], e.c[3], e.c[4], e.c[5], e.c[6], e.e0,
-                                 e.v0));
+    fmt::print(
+        out, "  EOS {:>2} {:<36} {}\n", id, e.keyword,
+        e.gruneisen ? fmt::format("C {:g}  S1 {:g}  S2 {:g}  S3 {:g}  GAMAO {:g}  A {:g}  E0 {:g}  "
+                                  "V0 {:g}",
+                                  e.c[0], e.c[1], e.c[2], e.c[3], e.c[4], e.c[5], e.e0, e.v0)
+        : e.tabulated
+            ? fmt::format("GAMA {:g}  E0 {:g}  V0 {:g}, {} points", e.gamma, e.e0, e.v0,
+                          e.ev.size())
+            : fmt::format("C0-C6 {:g} {:g} {:g} {:g} {:g} {:g} {:g}  E0 {:g}  V0 {:g}", e.c[0],
+                          e.c[1], e.c[2], e.c[3], e.c[4], e.c[5], e.c[6], e.e0, e.v0));
   if (model.timestep.erode == 1)
     fmt::print(out, "  ERODE 1: solids whose step falls below DTMIN times the first are deleted\n");
 

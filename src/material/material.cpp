@@ -202,6 +202,22 @@ void rotate_hughes_winget(const Vec3& w, double dt, Sym6& s) {
 }
 
 void Eos::coefficients(double v, double& a, double& b) const {
+  if (kind == Kind::Gruneisen) {
+    // mu = rho / rho0 - 1; compressed: rho0 C^2 mu (1 + (1 - g0/2) mu - a/2 mu^2) /
+    // (1 - (S1 - 1) mu - S2 mu^2/(mu + 1) - S3 mu^3/(mu + 1)^2)^2, in tension rho0 C^2 mu;
+    // plus (g0 + a mu) E.
+    const double mu = 1.0 / v - 1.0;
+    const double k = rho0 * gc * gc;
+    if (mu > 0.0) {
+      const double den = 1.0 - (s1 - 1.0) * mu - s2 * mu * mu / (mu + 1.0) -
+                         s3 * mu * mu * mu / ((mu + 1.0) * (mu + 1.0));
+      a = k * mu * (1.0 + (1.0 - 0.5 * gamma0) * mu - 0.5 * ga * mu * mu) / (den * den);
+    } else {
+      a = k * mu;
+    }
+    b = gamma0 + ga * mu;
+    return;
+  }
   if (kind == Kind::LinearPolynomial) {
     const double mu = 1.0 / v - 1.0;
     const double mu2 = mu > 0.0 ? mu * mu : 0.0; // C2, C6 act in compression only

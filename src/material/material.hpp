@@ -99,14 +99,17 @@ struct Eos {
   enum class Kind {
     LinearPolynomial, ///< *EOS_LINEAR_POLYNOMIAL: C0 + C1 mu + C2 mu^2 + C3 mu^3 + (C4 + C5 mu +
                       ///< C6 mu^2) E, mu = 1/V - 1; C2 mu^2 and C6 mu^2 dropped in tension
-    Tabulated         ///< *EOS_TABULATED: C(eps_V) + GAMMA T(eps_V) E, eps_V = ln V, linear
+    Tabulated,        ///< *EOS_TABULATED: C(eps_V) + GAMMA T(eps_V) E, eps_V = ln V, linear
                       ///< between the points and beyond the ends
+    Gruneisen         ///< *EOS_GRUNEISEN: the Mie-Gruneisen form with the cubic shock fit
   };
   Kind kind = Kind::LinearPolynomial;
   double c[7] = {0, 0, 0, 0, 0, 0, 0};
   double gamma = 0;
   std::vector<double> ev, ct, tt; ///< the table, eps_V descending (tension to compression)
   double e0 = 0, v0 = 1;          ///< initial energy per initial volume, initial V
+  /// Gruneisen: C, S1-S3, GAMAO, A, and the reference density rho0 (the material's).
+  double gc = 0, s1 = 0, s2 = 0, s3 = 0, gamma0 = 0, ga = 0, rho0 = 0;
   /// a(V) and b(V) of p = a + b E.
   void coefficients(double v, double& a, double& b) const;
   /// Bulk modulus -dp/d(ln V) at V with energy E (>= 0).

@@ -154,6 +154,7 @@ struct Material {
 struct EquationOfState {
   Id id = 0;
   bool tabulated = false;
+  bool gruneisen = false; ///< *EOS_GRUNEISEN: C, S1, S2, S3, GAMAO, A in c[0..5], E0, V0
   double c[7] = {0, 0, 0, 0, 0, 0, 0};
   double gamma = 0, e0 = 0, v0 = 1;
   std::vector<double> ev, ct, tt;

@@ -89,7 +89,19 @@ material::Law null_law(const model::Material& m, const model::EquationOfState& e
   law.pc = m.pc;
   law.mu = m.viscosity;
   auto& eos = law.eos;
-  eos.kind = e.tabulated ? material::Eos::Kind::Tabulated : material::Eos::Kind::LinearPolynomial;
+  eos.kind = e.tabulated   ? material::Eos::Kind::Tabulated
+             : e.gruneisen ? material::Eos::Kind::Gruneisen
+                           : material::Eos::Kind::LinearPolynomial;
+  if (e.gruneisen) {
+    eos.gc = e.c[0];
+    eos.s1 = e.c[1];
+    eos.s2 = e.c[2];
+    eos.s3 = e.c[3];
+    eos.gamma0 = e.c[4];
+    eos.ga = e.c[5];
+    eos.rho0 = m.ro;
+    std::fill(std::begin(eos.c), std::end(eos.c), 0.0);
+  }
   std::copy(std::begin(e.c), std::end(e.c), eos.c);
   eos.gamma = e.gamma;
   eos.ev = e.ev;

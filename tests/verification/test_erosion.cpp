@@ -358,6 +358,20 @@ TEST(Erosion, NullMaterialCompressionAndCutoff) {
   const double p_cut =
       pressure(deck(fmt::format("*EOS_LINEAR_POLYNOMIAL\n1,0,{}\n", K), 1.0, -50.0), vr);
   EXPECT_NEAR(p_cut, -50.0, 1e-9);
+  // *EOS_GRUNEISEN (GAMAO 0): the shock-fit pressure rho0 C^2 mu (1 + mu) / (1 - (S1 - 1) mu -
+  // S2 mu^2 / (mu + 1))^2 compressed, rho0 C^2 mu pulled.
+  const double cs = 1480e3, s1 = 1.9, s2 = 0.1;
+  const std::string grun = fmt::format("*EOS_GRUNEISEN\n1,{},{},{},0,0,0,0\n1\n", cs, s1, s2);
+  const double p_g = pressure(deck(grun, -1.0, -1e30), vr);
+  const double mug = 1.0 / vr - 1.0;
+  const double den = 1.0 - (s1 - 1.0) * mug - s2 * mug * mug / (mug + 1.0);
+  EXPECT_NEAR(p_g / (rho * cs * cs * mug * (1.0 + mug) / (den * den)), 1.0, 1e-9);
+  const double p_gt = pressure(deck(grun, 1.0, -1e30), vr);
+  EXPECT_NEAR(p_gt / (rho * cs * cs * (1.0 / vr - 1.0)), 1.0, 1e-9);
+  std::printf("null + *EOS_GRUNEISEN: compressed p / shock fit %.10f, pulled p / rho0 C^2 mu "
+              "%.10f\n",
+              p_g / (rho * cs * cs * mug * (1.0 + mug) / (den * den)),
+              p_gt / (rho * cs * cs * (1.0 / vr - 1.0)));
   std::printf("null + EOS at V = %.3f: linear polynomial p / p_EOS %.8f, tabulated %.5f; cut off "
               "in tension at %.3f\n",
               1.0 - v * t_end, p_poly / p_ref, p_tab / p_ref, p_cut);

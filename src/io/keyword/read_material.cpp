@@ -456,4 +456,30 @@ void read_mat_simplified_johnson_cook(ReadContext& ctx, const Block& block) {
   add_material(ctx, std::move(m), c);
 }
 
+/// *EOS_GRUNEISEN `EOSID C S1 S2 S3 GAMAO A E0`, `V0` (a further LCID card must be blank).
+void read_eos_gruneisen(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef card1[] = {{"EOSID"}, {"C"},     {"S1"}, {"S2"},
+                                       {"S3"},    {"GAMAO"}, {"A"},  {"E0"}};
+  static constexpr FieldDef card2[] = {{"V0"}, {"UNUSED"}, {"LCID"}};
+  CardStream cards(block);
+  if (block.has_option("TITLE")) cards.next_title();
+  const Card c = cards.next(card1);
+  model::EquationOfState e;
+  e.id = c.positive_id("EOSID");
+  e.gruneisen = true;
+  const char* f[] = {"C", "S1", "S2", "S3", "GAMAO", "A"};
+  for (int k = 0; k < 6; ++k) e.c[k] = c.real(f[k]);
+  if (!(e.c[0] > 0)) throw c.error("C", "the sound speed C must be positive");
+  e.e0 = c.real("E0");
+  if (const std::optional<Card> c2 = cards.next_optional(card2)) {
+    e.v0 = c2->real("V0") == 0 ? 1.0 : c2->real("V0");
+    c2->require_zero("LCID", "energy deposition curve");
+  }
+  if (!(e.v0 > 0)) throw c.error("EOSID", "V0 must be positive");
+  e.keyword = block.name;
+  e.pos = c.pos();
+  cards.expect_end();
+  insert_unique(ctx.model.eos, e.id, std::move(e), c, "EOSID", "equation of state");
+}
+
 } // namespace crumple::io::keyword

@@ -61,6 +61,8 @@ constexpr KeywordEntry keyword_table[] = {
     {"*EOS_LINEAR_POLYNOMIAL", "TITLE", read_eos_linear_polynomial},
     {"*EOS_001", "TITLE", read_eos_linear_polynomial},
     {"*EOS_TABULATED", "TITLE", read_eos_tabulated},
+    {"*EOS_GRUNEISEN", "TITLE", read_eos_gruneisen},
+    {"*EOS_004", "TITLE", read_eos_gruneisen},
     {"*EOS_009", "TITLE", read_eos_tabulated},
     {"*MAT_SPRING_ELASTIC", "TITLE", read_mat_spring_elastic},
     {"*MAT_S01", "TITLE", read_mat_spring_elastic},
