@@ -447,7 +447,8 @@ TEST(Joint, RevoluteHingeMakesAPendulum) {
     // The arm's mass, centre and inertia from a probe run, for the reference.
     solver::Solver probe(io::read_deck_string(pendulum(joint, 0.0, 1e-4, 1e-4), "p.k"), {});
     probe.initialize();
-    const auto& arm = probe.rigid_bodies().at(1);
+    const auto bodies = probe.rigid_bodies();
+    const auto& arm = bodies.at(1);
     const double m = arm.mass(), xc = arm.com()[0], yc = arm.com()[1];
     const double dcm = std::hypot(xc, yc);
     const double i_c = probe.state().rigid_bodies.at(1).inertia[2][2];
