@@ -127,22 +127,15 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
     // the law's batched update to sigma^{n+1}; dE = V dt sigma^{n+1/2} : D.
     double* stress = st.stress.batch(bt);
     std::fill(k.sound, k.sound + kLanes, 0.0);
-    if (dt > 0.0) {
-      update_solid_points(law, lanes, dt, {k.d, k.w, k.vol_mid, k.ok, k.unapplied, k.sound}, st, bt,
-                          failed, fail, plastic, red);
-      // *MAT_ADD_EROSION, with the strains of the mean deformation gradient.
-      if (failed && controls.erosion.any())
-        apply_erosion_criteria(controls.erosion, lanes, stress, st.material.batch(bt), plastic,
-                               k.ok, failed, k.unapplied, red,
-                               [&](int l, double(&eps)[3], double& j) {
-                                 element_log_strains<8>(
-                                     &conn[8 * (e0 + l)], n,
-                                     [](const double(&x0)[8][3], double(&b0)[8][3]) {
-                                       return hex8_volume_derivatives(x0, b0);
-                                     },
-                                     eps, j);
-                               });
-    }
+    // *MAT_ADD_EROSION takes the strains of the mean deformation gradient.
+    if (dt > 0.0)
+      update_solid_points(
+          law, lanes, dt, {k.d, k.w, k.vol_mid, k.ok, k.unapplied, k.sound}, st, bt, failed, fail,
+          plastic, controls.erosion,
+          [&](int l, double(&eps)[3], double& j) {
+            element_log_strains<8>(&conn[8 * (e0 + l)], n, hex8_volume_derivatives, eps, j);
+          },
+          red);
 
     for (int l = 0; l < lanes; ++l) {
       const std::size_t e = e0 + l;
@@ -157,35 +150,18 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
       double f[8][3];
       const double tr_d = k.d[0][l] + k.d[1][l] + k.d[2][l];
 
-      // Bulk viscosity (added to the pressure in compression): q = rho L (Q1 L trD^2 - Q2 c trD).
+      // Bulk viscosity (added to the pressure in compression) and the stable step, with the
+      // law's current sound speed where it has one (an EOS: the step's bounding speed is then
+      // sqrt 3 times it, the uniform dilatation mode; the hourglass control takes it too).
       const double length = vol / hex8_max_face_area(x);
-      // The law's current sound speed where it has one (an EOS), else the block's.
       const double c_l = k.sound[l] > 0.0 ? k.sound[l] : c;
-      double q = 0.0, q_speed = 0.0;
-      if (tr_d < 0.0) {
-        q = rho * length * (controls.q1 * length * tr_d * tr_d - controls.q2 * c_l * tr_d);
-        q_speed = controls.q2 * c_l + controls.q1 * length * (-tr_d);
-      }
-
-      // Stable step dt_e = L / (Q + sqrt(Q^2 + c^2)), c the element's bounding speed; below
-      // TDEL the element is deleted instead (its force at t^{n+1}, viscous pressure included,
-      // never acts).
-      // A state-dependent stiffness (an EOS) bounds the step with its current speed, with the
-      // element's factor over sqrt(K / rho) (sqrt 3, the uniform dilatation mode); bulk
-      // viscosity and hourglass control take that speed too.
       const double c_e = k.sound[l] > 0.0 ? std::sqrt(3.0) * k.sound[l] : c_step;
-      const double dt_e = length / (q_speed + std::sqrt(q_speed * q_speed + c_e * c_e));
-      if (failed && dt_e < std::max(tdel, controls.erode_step)) {
-        failed[l] = 1.0;
-        ++red.failed;
-        if (dt > 0.0) red.d_internal -= k.unapplied[l];
+      double q;
+      if (!solid_viscosity_and_step(controls, rho, c_l, c_e, length, tr_d, k.vol_mid[l], dt, tdel,
+                                    failed, l, k.unapplied[l], static_cast<std::int64_t>(e), red,
+                                    q)) {
         std::fill(corner + 24 * (e - first), corner + 24 * (e - first + 1), 0.0);
         continue;
-      }
-      if (tr_d < 0.0) red.d_internal += -q * tr_d * k.vol_mid[l] * dt;
-      if (dt_e < red.dt_min) {
-        red.dt_min = dt_e;
-        red.dt_element = static_cast<std::int64_t>(e);
       }
 
       // f_iI = -(sigma_ij - q delta_ij) b_jI   (b = V B)

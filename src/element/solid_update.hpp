@@ -20,74 +20,6 @@ struct SolidPointBatch {
   double* sound_speed = nullptr; ///< out: per lane, for laws with a state-dependent stiffness
 };
 
-/// Updates stress and state of batch bt (lanes in use: `lanes`) over dt > 0; elements whose
-/// point reaches `fail` (effective plastic strain variable `plastic`, -1 none) are marked
-/// failed and lose their force (ok = false).
-template <class Law>
-void update_solid_points(const Law& law, int lanes, double dt, const SolidPointBatch& k,
-                         ElementState& st, std::size_t bt, double* failed, double fail, int plastic,
-                         ElementReduction& red) {
-  const auto vars = law.state_variables();
-  const int nsv = static_cast<int>(vars.size());
-  double* stress = st.stress.batch(bt);
-  double* state = nsv > 0 ? st.material.batch(bt) : nullptr;
-  double s_n[6][kLanes], s_new[6][kLanes];
-  double sv_n[kMaxStateVariables * kLanes];
-  for (int q = 0; q < 6; ++q)
-    for (int l = 0; l < kLanes; ++l) s_n[q][l] = stress[q * kLanes + l];
-  for (int q = 0; q < nsv * kLanes; ++q) sv_n[q] = state[q];
-  for (int l = 0; l < lanes; ++l) {
-    if (!k.ok[l]) continue;
-    const Mat3 rot = material::hughes_winget_rotation({k.w[0][l], k.w[1][l], k.w[2][l]}, dt);
-    Sym6 s;
-    for (int q = 0; q < 6; ++q) s[q] = s_n[q][l];
-    material::rotate(rot, s);
-    for (int q = 0; q < 6; ++q) s_n[q][l] = s[q];
-    for (int j = 0; j < nsv; ++j) {
-      if (!vars[j].tensor) continue;
-      for (int q = 0; q < 6; ++q) s[q] = sv_n[(j + q) * kLanes + l];
-      material::rotate(rot, s);
-      for (int q = 0; q < 6; ++q) sv_n[(j + q) * kLanes + l] = s[q];
-      j += 5;
-    }
-  }
-  material::PointBatch pb;
-  pb.count = lanes;
-  pb.dt = dt;
-  pb.d = k.d;
-  pb.stress_n = s_n;
-  pb.stress = s_new;
-  pb.state_n = sv_n;
-  pb.state = state;
-  pb.sound_speed = k.sound_speed;
-  law.update(pb);
-  for (int l = 0; l < lanes; ++l) {
-    if (!k.ok[l]) continue;
-    Sym6 mid, d;
-    for (int q = 0; q < 6; ++q) {
-      mid[q] = 0.5 * (s_n[q][l] + s_new[q][l]);
-      d[q] = k.d[q][l];
-    }
-    red.d_internal += k.vol_mid[l] * dt * ddot(mid, d);
-    for (int q = 0; q < 6; ++q) stress[q * kLanes + l] = s_new[q][l];
-    if (failed) {
-      Sym6 sn;
-      for (int q = 0; q < 6; ++q) sn[q] = s_n[q][l];
-      k.unapplied[l] = k.vol_mid[l] * dt * (ddot(mid, d) - 0.5 * ddot(sn, d));
-    }
-  }
-  // Failure at the point's effective plastic strain: the element is deleted now, before its
-  // force at t^{n+1} acts; the nodes received only its force at t^n over the first half step.
-  if (failed && fail > 0.0 && plastic >= 0)
-    for (int l = 0; l < lanes; ++l)
-      if (k.ok[l] && state[plastic * kLanes + l] >= fail) {
-        failed[l] = 1.0;
-        ++red.failed;
-        k.ok[l] = false;
-        red.d_internal -= k.unapplied[l];
-      }
-}
-
 /// D (Voigt) and W (xy, yz, zx) of lane l from the velocity gradient L.
 inline void store_rates(const double (&lg)[3][3], double (*d)[kLanes], double (*w)[kLanes], int l) {
   d[0][l] = lg[0][0];
@@ -115,6 +47,39 @@ void stress_corner_forces(const double* stress, int l, double q, const double (&
     f[a][1] = -std::fma(s3, b[a][0], std::fma(syy, b[a][1], s4 * b[a][2]));
     f[a][2] = -std::fma(s5, b[a][0], std::fma(s4, b[a][1], szz * b[a][2]));
   }
+}
+
+/// Bulk viscosity and stable step of a one-point solid of characteristic length `length`:
+/// q = rho L (Q1 L trD^2 - Q2 c trD) in compression, and dt_e = L / (Q + sqrt(Q^2 + c_e^2)) with
+/// Q the viscosity's speed. `c` is the sound speed (the law's current one where it has one),
+/// `c_e` the element's bounding speed. Below TDEL or the ERODE limit the element is deleted now
+/// (returns false: its force at t^{n+1}, viscous pressure included, never acts, and it gives
+/// back its unapplied work); else the viscous work and the step are booked and q returned in
+/// `q`.
+inline bool solid_viscosity_and_step(const SolidControls& controls, double rho, double c,
+                                     double c_e, double length, double tr_d, double vol_mid,
+                                     double dt, double tdel, double* failed, int l,
+                                     double unapplied, std::int64_t e, ElementReduction& red,
+                                     double& q) {
+  q = 0.0;
+  double q_speed = 0.0;
+  if (tr_d < 0.0) {
+    q = rho * length * (controls.q1 * length * tr_d * tr_d - controls.q2 * c * tr_d);
+    q_speed = controls.q2 * c + controls.q1 * length * (-tr_d);
+  }
+  const double dt_e = length / (q_speed + std::sqrt(q_speed * q_speed + c_e * c_e));
+  if (failed && dt_e < std::max(tdel, controls.erode_step)) {
+    failed[l] = 1.0;
+    ++red.failed;
+    if (dt > 0.0) red.d_internal -= unapplied;
+    return false;
+  }
+  if (tr_d < 0.0) red.d_internal += -q * tr_d * vol_mid * dt;
+  if (dt_e < red.dt_min) {
+    red.dt_min = dt_e;
+    red.dt_element = e;
+  }
+  return true;
 }
 
 /// Principal logarithmic strains (ascending) and volume ratio J of the element's mean
@@ -183,6 +148,79 @@ void apply_erosion_criteria(const ErosionCriteria& criteria, int lanes, const do
     ok[l] = false;
     red.d_internal -= unapplied[l];
   }
+}
+
+/// Updates stress and state of batch bt (lanes in use: `lanes`) over dt > 0; elements whose
+/// point reaches `fail` (effective plastic strain variable `plastic`, -1 none) or meets the
+/// *MAT_ADD_EROSION `erosion` criteria (strains from `geometry`, see apply_erosion_criteria)
+/// are marked failed and lose their force (ok = false).
+template <class Law, class Geometry>
+void update_solid_points(const Law& law, int lanes, double dt, const SolidPointBatch& k,
+                         ElementState& st, std::size_t bt, double* failed, double fail, int plastic,
+                         const ErosionCriteria& erosion, const Geometry& geometry,
+                         ElementReduction& red) {
+  const auto vars = law.state_variables();
+  const int nsv = static_cast<int>(vars.size());
+  double* stress = st.stress.batch(bt);
+  double* state = nsv > 0 ? st.material.batch(bt) : nullptr;
+  double s_n[6][kLanes], s_new[6][kLanes];
+  double sv_n[kMaxStateVariables * kLanes];
+  for (int q = 0; q < 6; ++q)
+    for (int l = 0; l < kLanes; ++l) s_n[q][l] = stress[q * kLanes + l];
+  for (int q = 0; q < nsv * kLanes; ++q) sv_n[q] = state[q];
+  for (int l = 0; l < lanes; ++l) {
+    if (!k.ok[l]) continue;
+    const Mat3 rot = material::hughes_winget_rotation({k.w[0][l], k.w[1][l], k.w[2][l]}, dt);
+    Sym6 s;
+    for (int q = 0; q < 6; ++q) s[q] = s_n[q][l];
+    material::rotate(rot, s);
+    for (int q = 0; q < 6; ++q) s_n[q][l] = s[q];
+    for (int j = 0; j < nsv; ++j) {
+      if (!vars[j].tensor) continue;
+      for (int q = 0; q < 6; ++q) s[q] = sv_n[(j + q) * kLanes + l];
+      material::rotate(rot, s);
+      for (int q = 0; q < 6; ++q) sv_n[(j + q) * kLanes + l] = s[q];
+      j += 5;
+    }
+  }
+  material::PointBatch pb;
+  pb.count = lanes;
+  pb.dt = dt;
+  pb.d = k.d;
+  pb.stress_n = s_n;
+  pb.stress = s_new;
+  pb.state_n = sv_n;
+  pb.state = state;
+  pb.sound_speed = k.sound_speed;
+  law.update(pb);
+  for (int l = 0; l < lanes; ++l) {
+    if (!k.ok[l]) continue;
+    Sym6 mid, d;
+    for (int q = 0; q < 6; ++q) {
+      mid[q] = 0.5 * (s_n[q][l] + s_new[q][l]);
+      d[q] = k.d[q][l];
+    }
+    red.d_internal += k.vol_mid[l] * dt * ddot(mid, d);
+    for (int q = 0; q < 6; ++q) stress[q * kLanes + l] = s_new[q][l];
+    if (failed) {
+      Sym6 sn;
+      for (int q = 0; q < 6; ++q) sn[q] = s_n[q][l];
+      k.unapplied[l] = k.vol_mid[l] * dt * (ddot(mid, d) - 0.5 * ddot(sn, d));
+    }
+  }
+  // Failure at the point's effective plastic strain: the element is deleted now, before its
+  // force at t^{n+1} acts; the nodes received only its force at t^n over the first half step.
+  if (failed && fail > 0.0 && plastic >= 0)
+    for (int l = 0; l < lanes; ++l)
+      if (k.ok[l] && state[plastic * kLanes + l] >= fail) {
+        failed[l] = 1.0;
+        ++red.failed;
+        k.ok[l] = false;
+        red.d_internal -= k.unapplied[l];
+      }
+  if (failed && erosion.any())
+    apply_erosion_criteria(erosion, lanes, stress, state, plastic, k.ok, failed, k.unapplied, red,
+                           geometry);
 }
 
 } // namespace crumple::element

@@ -85,22 +85,15 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
 
     double* stress = st.stress.batch(bt);
     std::fill(k.sound, k.sound + kLanes, 0.0);
-    if (dt > 0.0) {
-      update_solid_points(law, lanes, dt, {k.d, k.w, k.vol_mid, k.ok, k.unapplied, k.sound}, st, bt,
-                          failed, fail, plastic, red);
-      // *MAT_ADD_EROSION, with the strains of the mean deformation gradient.
-      if (failed && controls.erosion.any())
-        apply_erosion_criteria(controls.erosion, lanes, stress, st.material.batch(bt), plastic,
-                               k.ok, failed, k.unapplied, red,
-                               [&](int l, double(&eps)[3], double& j) {
-                                 element_log_strains<4>(
-                                     &conn[4 * (e0 + l)], n,
-                                     [](const double(&x0)[4][3], double(&b0)[4][3]) {
-                                       return tet4_volume_derivatives(x0, b0);
-                                     },
-                                     eps, j);
-                               });
-    }
+    // *MAT_ADD_EROSION takes the strains of the mean deformation gradient.
+    if (dt > 0.0)
+      update_solid_points(
+          law, lanes, dt, {k.d, k.w, k.vol_mid, k.ok, k.unapplied, k.sound}, st, bt, failed, fail,
+          plastic, controls.erosion,
+          [&](int l, double(&eps)[3], double& j) {
+            element_log_strains<4>(&conn[4 * (e0 + l)], n, tet4_volume_derivatives, eps, j);
+          },
+          red);
 
     for (int l = 0; l < lanes; ++l) {
       const std::size_t e = e0 + l;
@@ -113,30 +106,16 @@ ElementReduction forces(const Law& law, const SolidControls& controls,
       const double vol = k.vol[l];
       const double tr_d = k.d[0][l] + k.d[1][l] + k.d[2][l];
       const double length = tet4_step_length(b, vol);
-      // Bulk viscosity q = rho L (Q1 L trD^2 - Q2 c trD) in compression, as for the hex.
-      // The law's current sound speed where it has one (an EOS), else the block's.
+      // Bulk viscosity and stable step as for the hex (an EOS's current sound speed where the
+      // law has one, sqrt 3 times it bounding the step).
       const double c_l = k.sound[l] > 0.0 ? k.sound[l] : c;
-      double q = 0.0, q_speed = 0.0;
-      if (tr_d < 0.0) {
-        q = rho * length * (controls.q1 * length * tr_d * tr_d - controls.q2 * c_l * tr_d);
-        q_speed = controls.q2 * c_l + controls.q1 * length * (-tr_d);
-      }
-      // A state-dependent stiffness (an EOS) bounds the step with its current speed, with the
-      // element's factor over sqrt(K / rho) (sqrt 3, the uniform dilatation mode); bulk
-      // viscosity and hourglass control take that speed too.
       const double c_e = k.sound[l] > 0.0 ? std::sqrt(3.0) * k.sound[l] : c_step;
-      const double dt_e = length / (q_speed + std::sqrt(q_speed * q_speed + c_e * c_e));
-      if (failed && dt_e < std::max(tdel, controls.erode_step)) {
-        failed[l] = 1.0;
-        ++red.failed;
-        if (dt > 0.0) red.d_internal -= k.unapplied[l];
+      double q;
+      if (!solid_viscosity_and_step(controls, rho, c_l, c_e, length, tr_d, k.vol_mid[l], dt, tdel,
+                                    failed, l, k.unapplied[l], static_cast<std::int64_t>(e), red,
+                                    q)) {
         std::fill(out, out + 12, 0.0);
         continue;
-      }
-      if (tr_d < 0.0) red.d_internal += -q * tr_d * k.vol_mid[l] * dt;
-      if (dt_e < red.dt_min) {
-        red.dt_min = dt_e;
-        red.dt_element = static_cast<std::int64_t>(e);
       }
       double f[4][3];
       stress_corner_forces(stress, l, q, b, f);
