@@ -160,10 +160,11 @@ std::string number(double v) {
 }
 
 /// Distinct node ids of a solid's eight.
-int distinct_nodes(const std::array<model::Id, 8>& n) {
+template <class Nodes>
+int distinct_nodes(const Nodes& n) {
   int count = 0;
-  for (int i = 0; i < 8; ++i)
-    if (std::find(n.begin(), n.begin() + i, n[i]) == n.begin() + i) ++count;
+  for (auto i = n.begin(); i != n.end(); ++i)
+    if (std::find(n.begin(), i, *i) == i) ++count;
   return count;
 }
 
@@ -191,12 +192,9 @@ void check_geometry(const Mesh& mesh, const ElementBlock& b, std::size_t e, cons
                            "; N1-N2-N3 must turn counter-clockwise seen from N4)");
     return;
   }
-  std::vector<Index> distinct(nodes.begin(), nodes.end());
-  std::sort(distinct.begin(), distinct.end());
-  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-  if (distinct.size() < 4)
+  if (const int distinct = distinct_nodes(nodes); distinct < 4)
     throw InputError(pos, "N1-N8 of *ELEMENT_SOLID",
-                     "degenerate element " + eid + ": " + std::to_string(distinct.size()) +
+                     "degenerate element " + eid + ": " + std::to_string(distinct) +
                          " distinct nodes (a solid needs at least 4)");
   double x[8][3];
   reference_coordinates(mesh, b, e, x);

@@ -22,6 +22,13 @@ Vec3 at(const std::vector<double>& x, const std::vector<double>& y, const std::v
   return {x[i], y[i], z[i]};
 }
 
+/// The slave's offset from its master point, x_s - sum_i w_i x_i (now).
+Vec3 tie_offset(const NodalState& n, const contact::TiedNode& tn) {
+  Vec3 r = at(n.x, n.y, n.z, tn.slave);
+  for (int c = 0; c < 4; ++c) r = r - tn.weight[c] * at(n.x, n.y, n.z, tn.master[c]);
+  return r;
+}
+
 } // namespace
 
 bool Solver::tie_rotates(const TieSetup& t, const contact::TiedNode& tn) const {
@@ -48,11 +55,7 @@ void Solver::setup_ties() {
     for (const auto& tn : t.nodes) {
       tied_slave_[tn.slave] = 1;
       const bool rot = tie_rotates(t, tn);
-      Vec3 r{};
-      if (rot) {
-        r = at(n.x, n.y, n.z, tn.slave);
-        for (int c = 0; c < 4; ++c) r = r - tn.weight[c] * at(n.x, n.y, n.z, tn.master[c]);
-      }
+      const Vec3 r = rot ? tie_offset(n, tn) : Vec3{};
       for (int c = 0; c < 4; ++c) {
         const auto m = tn.master[c];
         master[m] = 1;
@@ -85,8 +88,7 @@ void Solver::carry_tied_loads(double h) {
       const bool rot = tie_rotates(t, tn);
       Vec3 mo{};
       if (rot) {
-        Vec3 r = at(n.x, n.y, n.z, s);
-        for (int c = 0; c < 4; ++c) r = r - tn.weight[c] * at(n.x, n.y, n.z, tn.master[c]);
+        const Vec3 r = tie_offset(n, tn);
         mo = Vec3{force_component(n, 3, s), force_component(n, 4, s), force_component(n, 5, s)} +
              cross(r, f);
       }
@@ -123,11 +125,8 @@ void Solver::move_tied_slaves() {
       Vec3 v{}, w{};
       for (int c = 0; c < 4; ++c) v = v + tn.weight[c] * at(n.vx, n.vy, n.vz, tn.master[c]);
       if (tie_rotates(t, tn)) {
-        Vec3 r = at(n.x, n.y, n.z, s);
-        for (int c = 0; c < 4; ++c) {
-          w = w + tn.weight[c] * at(n.wx, n.wy, n.wz, tn.master[c]);
-          r = r - tn.weight[c] * at(n.x, n.y, n.z, tn.master[c]);
-        }
+        for (int c = 0; c < 4; ++c) w = w + tn.weight[c] * at(n.wx, n.wy, n.wz, tn.master[c]);
+        const Vec3 r = tie_offset(n, tn);
         v = v + cross(w, r);
         n.wx[s] = w[0];
         n.wy[s] = w[1];

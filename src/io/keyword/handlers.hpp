@@ -117,9 +117,7 @@ void read_mat_simplified_johnson_cook(ReadContext& ctx, const Block& block);
 void read_eos_linear_polynomial(ReadContext& ctx, const Block& block);
 void read_eos_tabulated(ReadContext& ctx, const Block& block);
 void read_eos_gruneisen(ReadContext& ctx, const Block& block);
-void read_mat_spring_elastic(ReadContext& ctx, const Block& block);
-void read_mat_damper_viscous(ReadContext& ctx, const Block& block);
-void read_mat_spring_nonlinear_elastic(ReadContext& ctx, const Block& block);
+void read_mat_discrete(ReadContext& ctx, const Block& block);
 void read_hourglass(ReadContext& ctx, const Block& block);
 
 // read_sets.cpp

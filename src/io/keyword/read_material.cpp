@@ -213,71 +213,48 @@ void read_hourglass(ReadContext& ctx, const Block& block) {
   insert_unique(ctx.model.hourglass, h.id, std::move(h), c, "HGID", "hourglass");
 }
 
-namespace {
-
-/// A discrete element's material: MID and title (no density or modulus).
-model::Material discrete_material(const Block& block, const Card& c, std::string title,
-                                  model::MaterialKind kind) {
+/// The laws of discrete elements: `MID K` (*MAT_SPRING_ELASTIC, S01: F = K delta), `MID DC`
+/// (*MAT_DAMPER_VISCOUS, S02: F = DC rate) and `MID LCD LCR` (*MAT_SPRING_NONLINEAR_ELASTIC, S04:
+/// F = LCD(delta); LCR, rate effects, must be 0). No density or modulus.
+void read_mat_discrete(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef spring[] = {{"MID"}, {"K"}};
+  static constexpr FieldDef damper[] = {{"MID"}, {"DC"}};
+  static constexpr FieldDef nonlinear[] = {{"MID"}, {"LCD"}, {"LCR"}};
+  using Kind = model::MaterialKind;
+  const std::string& b = block.base;
+  const Kind kind = b == "*MAT_SPRING_ELASTIC" || b == "*MAT_S01"   ? Kind::SpringElastic
+                    : b == "*MAT_DAMPER_VISCOUS" || b == "*MAT_S02" ? Kind::DamperViscous
+                                                                    : Kind::SpringNonlinearElastic;
+  CardStream cards(block);
+  std::string title = optional_title(cards, block);
+  const Card c = cards.next(kind == Kind::SpringElastic   ? Layout(spring)
+                            : kind == Kind::DamperViscous ? Layout(damper)
+                                                          : Layout(nonlinear));
   model::Material m;
   m.id = c.positive_id("MID");
   m.kind = kind;
   m.keyword = block.name;
   m.title = std::move(title);
   m.pos = c.pos();
-  return m;
-}
-
-} // namespace
-
-/// `MID K`: F = K delta.
-void read_mat_spring_elastic(ReadContext& ctx, const Block& block) {
-  static constexpr FieldDef layout[] = {{"MID"}, {"K"}};
-  CardStream cards(block);
-  std::string title = optional_title(cards, block);
-  const Card card = cards.next(layout);
-  const Card* c = &card;
-  model::Material m =
-      discrete_material(block, card, std::move(title), model::MaterialKind::SpringElastic);
-  m.k = c->real("K");
-  if (!(m.k > 0 && m.k <= 1e100)) throw c->error("K", "stiffness must be positive");
+  if (kind == Kind::SpringElastic) {
+    m.k = c.real("K");
+    if (!(m.k > 0 && m.k <= 1e100)) throw c.error("K", "stiffness must be positive");
+  } else if (kind == Kind::DamperViscous) {
+    m.dc = c.real("DC");
+    if (!(m.dc > 0 && m.dc <= 1e100)) throw c.error("DC", "damping constant must be positive");
+  } else {
+    m.lcd = c.positive_id("LCD");
+    c.require_zero("LCR", "rate effects on the force");
+  }
   cards.expect_end();
-  add_material(ctx, std::move(m), *c);
-}
-
-/// `MID DC`: F = DC rate.
-void read_mat_damper_viscous(ReadContext& ctx, const Block& block) {
-  static constexpr FieldDef layout[] = {{"MID"}, {"DC"}};
-  CardStream cards(block);
-  std::string title = optional_title(cards, block);
-  const Card card = cards.next(layout);
-  const Card* c = &card;
-  model::Material m =
-      discrete_material(block, card, std::move(title), model::MaterialKind::DamperViscous);
-  m.dc = c->real("DC");
-  if (!(m.dc > 0 && m.dc <= 1e100)) throw c->error("DC", "damping constant must be positive");
-  cards.expect_end();
-  add_material(ctx, std::move(m), *c);
-}
-
-/// `MID LCD LCR`: F = LCD(delta); LCR (rate effects) must be 0.
-void read_mat_spring_nonlinear_elastic(ReadContext& ctx, const Block& block) {
-  static constexpr FieldDef layout[] = {{"MID"}, {"LCD"}, {"LCR"}};
-  CardStream cards(block);
-  std::string title = optional_title(cards, block);
-  const Card card = cards.next(layout);
-  const Card* c = &card;
-  model::Material m =
-      discrete_material(block, card, std::move(title), model::MaterialKind::SpringNonlinearElastic);
-  m.lcd = c->positive_id("LCD");
-  c->require_zero("LCR", "rate effects on the force");
-  cards.expect_end();
-  add_material(ctx, std::move(m), *c);
+  add_material(ctx, std::move(m), c);
 }
 
 /// Card 1 `MID EXCL MXPRES MNEPS EFFEPS VOLEPS NUMFIP NCS`, card 2 `MNPRES SIGP1 SIGVM MXEPS
 /// EPSSH SIGTH IMPULSE FAILTM`, optional cards 3-4 (damage and regularization: must hold their
-/// defaults). A field equal to EXCL (when EXCL is not 0) is not used, as a 0 is not.
-/// SIGTH/IMPULSE (stress impulse), FAILTM (failure time) and NUMFIP other than 1 are refused.
+/// defaults). A field equal to EXCL (when EXCL is not 0) is not used, as a 0 is not. NUMFIP
+/// (shells) is a count of points, or a percentage when negative. SIGTH/IMPULSE (stress impulse)
+/// and FAILTM (failure time) are refused.
 void read_mat_add_erosion(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef card1[] = {{"MID"},    {"EXCL"},   {"MXPRES"}, {"MNEPS"},
                                        {"EFFEPS"}, {"VOLEPS"}, {"NUMFIP"}, {"NCS"}};
