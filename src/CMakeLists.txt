@@ -1,10 +1,10 @@
 # Layers link one way only: core -> model -> material -> element, contact -> solver -> io -> app.
-add_library(crumple_core INTERFACE)
-target_include_directories(crumple_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_features(crumple_core INTERFACE cxx_std_20)
+add_library(crumple_core core/source.cpp)
+target_include_directories(crumple_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(crumple_core PUBLIC cxx_std_20)
 add_library(crumple::core ALIAS crumple_core)
 
-add_library(crumple_model model/curve.cpp model/structured_block.cpp)
+add_library(crumple_model model/curve.cpp model/id_index.cpp model/structured_block.cpp)
 target_link_libraries(crumple_model PUBLIC crumple::core)
 add_library(crumple::model ALIAS crumple_model)
 

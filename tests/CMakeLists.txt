@@ -1,6 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+add_subdirectory(core)
+add_subdirectory(model)
 add_subdirectory(element)
 add_subdirectory(material)
 add_subdirectory(contact)

@@ -40,7 +40,8 @@ model::Model read(const Options& o) {
   ro.deck_case = o.deck_case;
   model::Model m = io::read_deck(o.deck, ro);
   for (const auto& p : m.unsupported)
-    fmt::print(stderr, "{}:{}: warning: unsupported keyword ignored: {}\n", p.file, p.line, p.card);
+    fmt::print(stderr, "{}:{}: warning: unsupported keyword ignored: {}\n", p.file.name(), p.line,
+               p.card);
   print_no_effect(stdout, m);
   return m;
 }
@@ -54,8 +55,15 @@ solver::RunOptions run_options(const Options& o) {
 }
 
 int do_check(const Options& o) {
-  const model::Model m = read(o);
-  solver::Solver s(m, run_options(o));
+  model::Model m = read(o);
+  solver::Setup problem = solver::build_setup(m);
+  // The solver has the mesh now; the summary reads the rest of the model. Dropping the model's
+  // mesh (most of it) before the solver's state is made keeps a large deck's check small.
+  m.nodes = {};
+  m.solids = {};
+  m.shells = {};
+  m.discretes = {};
+  solver::Solver s(std::move(problem), run_options(o));
   if (g_interrupt.load()) {
     fmt::print(stderr, "interrupted\n");
     return kInterrupted;

@@ -300,7 +300,7 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
   if (!model.unsupported.empty()) {
     fmt::print(out, "\nUnsupported keywords ignored ({}):\n", model.unsupported.size());
     for (const auto& p : model.unsupported)
-      fmt::print(out, "  {}:{}: {}\n", p.file, p.line, p.card);
+      fmt::print(out, "  {}:{}: {}\n", p.file.name(), p.line, p.card);
   } else {
     fmt::print(out, "\nUnsupported keywords: none\n");
   }
@@ -343,7 +343,7 @@ void print_no_effect(std::FILE* out, const model::Model& model) {
              "Read, no effect ({} keywords: output Crumple does not write, settings it does "
              "not need):\n",
              model.no_effect.size());
-  for (const auto& p : model.no_effect) fmt::print(out, "  {}:{}: {}\n", p.file, p.line, p.card);
+  for (const auto& p : model.no_effect) fmt::print(out, "  {}:{}: {}\n", p.file.name(), p.line, p.card);
 }
 
 void print_run_warnings(std::FILE* out, const solver::Solver& s) {

@@ -20,7 +20,7 @@ struct Nodes {
   std::vector<Id> id;
   std::vector<double> x, y, z;
   std::vector<int> tc, rc;
-  std::vector<SourcePos> pos;
+  std::vector<SourceLine> pos; ///< each card's line (the card is read back for messages)
   std::size_t size() const { return id.size(); }
 };
 
@@ -29,7 +29,7 @@ struct SolidElements {
   std::vector<Id> id;
   std::vector<Id> part;
   std::vector<std::array<Id, 8>> nodes;
-  std::vector<SourcePos> pos;
+  std::vector<SourceLine> pos; ///< each card's line (the card is read back for messages)
   std::size_t size() const { return id.size(); }
 };
 
@@ -38,9 +38,9 @@ struct DiscreteElements {
   std::vector<Id> id;
   std::vector<Id> part;
   std::vector<std::array<Id, 2>> nodes;
-  std::vector<double> scale;  ///< S (0 read as 1)
-  std::vector<double> offset; ///< OFFSET: initial elongation
-  std::vector<SourcePos> pos;
+  std::vector<double> scale;   ///< S (0 read as 1)
+  std::vector<double> offset;  ///< OFFSET: initial elongation
+  std::vector<SourceLine> pos; ///< each card's line (the card is read back for messages)
   std::size_t size() const { return id.size(); }
 };
 
@@ -58,7 +58,7 @@ struct ShellElements {
   /// _THICKNESS: T1-T4 of each element (empty for elements without; a zero takes the
   /// section's thickness, as LS-DYNA).
   std::vector<std::array<double, 4>> thickness;
-  std::vector<SourcePos> pos;
+  std::vector<SourceLine> pos; ///< each card's line (the card is read back for messages)
   std::size_t size() const { return id.size(); }
 };
 

@@ -37,7 +37,10 @@ std::string where(const State& s) {
 } // namespace
 
 Solver::Solver(const model::Model& model, RunOptions options)
-    : options_(options), setup_(build_setup(model)),
+    : Solver(build_setup(model), options) {}
+
+Solver::Solver(Setup problem, RunOptions options)
+    : options_(options), setup_(std::move(problem)),
       pool_(std::make_unique<ThreadPool>(std::max(1, options.threads))) {
   const Mesh& mesh = setup_.mesh;
   const std::size_t nn = mesh.num_nodes();
@@ -56,23 +59,16 @@ Solver::Solver(const model::Model& model, RunOptions options)
       n.wz[i] = setup_.w0[3 * i + 2];
     }
   }
+  setup_.v0 = {}; // read once, into the state
+  setup_.w0 = {};
   n.mass = lumped_masses(mesh, mesh.rotations ? &n.inertia : nullptr);
   for (const auto& [node, m] : setup_.point_masses) n.mass[node] += m;
-  // Discrete elements have no mass: their stable steps come from their nodes'.
+  // Discrete elements have no mass: their stable steps come from their nodes' (which have
+  // mass: build_setup checks).
   for (auto& b : setup_.mesh.blocks) {
     if (b.type != element::ElementType::Discrete2) continue;
     for (std::size_t e = 0; e < b.size(); ++e) {
       const auto nd = b.nodes(e);
-      for (const Index i : nd)
-        if (!(n.mass[i] > 0.0))
-          throw InputError(
-              model.discretes.pos.at(static_cast<std::size_t>(
-                  std::find(model.discretes.id.begin(), model.discretes.id.end(), b.element_id[e]) -
-                  model.discretes.id.begin())),
-              "N1-N2 of *ELEMENT_DISCRETE",
-              "node " + std::to_string(mesh.node_id[i]) + " of discrete element " +
-                  std::to_string(b.element_id[e]) +
-                  " has no mass (no element with mass and no *ELEMENT_MASS on it)");
       b.discrete.step[e] =
           element::discrete_step(b.discrete.law, b.discrete.scale[e], n.mass[nd[0]], n.mass[nd[1]]);
     }
@@ -320,9 +316,9 @@ void Solver::check_termination_bounds() const {
   const model::Termination& t = setup_.termination;
   // Called every cycle: the card's name is only written into a message.
   const auto card = [&] {
-    return t.pos.line > 0
-               ? " of *CONTROL_TERMINATION at " + t.pos.file + ":" + std::to_string(t.pos.line)
-               : std::string();
+    return t.pos.line > 0 ? " of *CONTROL_TERMINATION at " + t.pos.file.name() + ":" +
+                                std::to_string(t.pos.line)
+                          : std::string();
   };
   const double change = 100.0 * std::fabs(state_.energy.ratio() - 1.0);
   if (t.endeng > 0.0 && change > t.endeng) {

@@ -40,6 +40,8 @@ public:
   /// Builds the problem from the model (copying what it needs: the solver keeps no reference to
   /// the model) and the state at t = 0.
   Solver(const model::Model& model, RunOptions options);
+  /// The same from the problem built from the model (build_setup), which may then be gone.
+  Solver(Setup problem, RunOptions options);
   ~Solver();
 
   /// Called once per cycle at the synchronized state t^n (full-step velocities); `last` is true

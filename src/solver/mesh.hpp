@@ -48,13 +48,16 @@ struct ElementBlock {
 };
 
 struct Mesh {
-  std::vector<model::Id> node_id;
+  std::vector<model::Id> node_id; ///< ascending
+
   std::vector<double> x0, y0, z0; ///< reference coordinates
   std::vector<ElementBlock> blocks;
   std::int64_t num_elements = 0;
   /// Whether some element's nodes carry rotations (the nodal rotation group is allocated).
   bool rotations = false;
   std::size_t num_nodes() const { return node_id.size(); }
+  /// The index of the node with deck id `id`, or -1 if there is none.
+  Index find_node(model::Id id) const;
 };
 
 /// Reference coordinates of element e of block b, in its node order (x holds

@@ -146,19 +146,20 @@ std::vector<Index> node_set(const model::Model& model, const Setup& s, model::Id
     throw InputError(pos, field, "node set " + std::to_string(id) + " is not defined");
   std::vector<Index> out;
   for (model::Id nid : it->second.nodes) {
-    const auto n = s.node_index.find(nid);
-    if (n == s.node_index.end())
+    const Index n = s.mesh.find_node(nid);
+    if (n < 0)
       throw InputError(it->second.pos, "NID", "node " + std::to_string(nid) + " is not defined");
-    out.push_back(n->second);
+    out.push_back(n);
   }
   return out;
 }
 
-Index node_of(const Setup& s, model::Id id, const SourcePos& pos, const char* field) {
-  const auto n = s.node_index.find(id);
-  if (n == s.node_index.end())
-    throw InputError(pos, field, "node " + std::to_string(id) + " is not defined");
-  return n->second;
+/// `pos`: a SourcePos, or a SourceLine the model kept for a node or an element.
+template <class Pos>
+Index node_of(const Setup& s, model::Id id, const Pos& pos, const char* field) {
+  const Index n = s.mesh.find_node(id);
+  if (n < 0) throw InputError(pos, field, "node " + std::to_string(id) + " is not defined");
+  return n;
 }
 
 const model::Curve* curve_of(const std::map<model::Id, model::Curve>& curves, model::Id id,
@@ -196,29 +197,29 @@ bool is_tetrahedron(const std::array<model::Id, 8>& n) {
 /// distinct nodes (wedges and tetrahedra written with repeated nodes are degenerate hexahedra,
 /// as in LS-DYNA with ESORT 0) and a positive Jacobian at every 2x2x2 Gauss point in the
 /// reference configuration. A tetrahedron: a positive volume.
-void check_geometry(const Mesh& mesh, const ElementBlock& b, std::size_t e, const SourcePos& pos) {
+void check_geometry(const Mesh& mesh, const ElementBlock& b, std::size_t e, const SourceLine& pos) {
   const auto nodes = b.nodes(e);
-  const std::string eid = std::to_string(b.element_id[e]);
+  const auto eid = [&] { return std::to_string(b.element_id[e]); };
   if (b.type == element::ElementType::Tet4) {
     double x[4][3];
     reference_coordinates(mesh, b, e, x);
     const double v = element::tet4_volume(x);
     if (!(v > 0))
       throw InputError(pos, "N1-N4 of *ELEMENT_SOLID",
-                       "inverted or degenerate tetrahedron " + eid + " (volume " + number(v) +
+                       "inverted or degenerate tetrahedron " + eid() + " (volume " + number(v) +
                            "; N1-N2-N3 must turn counter-clockwise seen from N4)");
     return;
   }
   if (const int distinct = distinct_nodes(nodes); distinct < 4)
     throw InputError(pos, "N1-N8 of *ELEMENT_SOLID",
-                     "degenerate element " + eid + ": " + std::to_string(distinct) +
+                     "degenerate element " + eid() + ": " + std::to_string(distinct) +
                          " distinct nodes (a solid needs at least 4)");
   double x[8][3];
   reference_coordinates(mesh, b, e, x);
   const double det = element::hex8_min_gauss_jacobian(x);
   if (!(det > 0))
     throw InputError(pos, "N1-N8 of *ELEMENT_SOLID",
-                     "inverted or degenerate element " + eid + " (min det J = " + number(det) +
+                     "inverted or degenerate element " + eid() + " (min det J = " + number(det) +
                          ")");
 }
 
@@ -387,7 +388,7 @@ void scale_thickness(ContactSide& side, double given, double factor) {
 /// axis d within 1e-3 with every node held in d (a quarter model's cut faces would otherwise
 /// meet the other body's coplanar cut faces). The slave nodes are those of the faces left.
 void drop_symmetry_faces(ContactSide& side, const Mesh& mesh,
-                         const std::map<std::pair<Index, int>, const SourcePos*>& fixed) {
+                         const std::map<std::pair<Index, int>, SourceLine>& fixed) {
   ContactSide kept;
   for (std::size_t k = 0; k < side.segments.size(); ++k) {
     const auto& n = side.segments[k].n;
@@ -437,18 +438,17 @@ Vec3 direction_of(const model::Model& model, const model::PrescribedMotion& pm) 
 /// The axes (rows x, y, z) of a coordinate system at t = 0: x along the first direction, z
 /// normal to it and the second, y = z x x. _NODES with DIR Y or Z: N1-N2 is that axis, and the
 /// next one in turn (z or x) is in the plane of N3.
-Mat3 coordinate_axes(const model::CoordinateSystem& cs, const Mesh& mesh,
-                     const std::unordered_map<model::Id, Index>& index) {
+Mat3 coordinate_axes(const model::CoordinateSystem& cs, const Mesh& mesh) {
   using Kind = model::CoordinateSystem::Kind;
   Vec3 first{}, second{};
   if (cs.kind == Kind::Nodes) {
     Vec3 p[3];
     for (int k = 0; k < 3; ++k) {
-      const auto it = index.find(cs.nodes[k]);
-      if (it == index.end())
+      const Index n = mesh.find_node(cs.nodes[k]);
+      if (n < 0)
         throw InputError(cs.pos, "N" + std::to_string(k + 1),
                          "node " + std::to_string(cs.nodes[k]) + " is not defined");
-      p[k] = {mesh.x0[it->second], mesh.y0[it->second], mesh.z0[it->second]};
+      p[k] = {mesh.x0[n], mesh.y0[n], mesh.z0[n]};
     }
     first = p[1] - p[0];
     second = p[2] - p[0];
@@ -607,6 +607,25 @@ void check_tie_chains(const std::vector<TieSetup>& ties, const Mesh& mesh,
 
 } // namespace
 
+/// Discrete elements have no mass: their stable steps come from their nodes', which need mass
+/// from another element or an *ELEMENT_MASS.
+void check_discrete_masses(const model::Model& model, const Setup& s) {
+  const Mesh& mesh = s.mesh;
+  if (std::none_of(mesh.blocks.begin(), mesh.blocks.end(),
+                   [](const ElementBlock& b) { return b.type == element::ElementType::Discrete2; }))
+    return;
+  std::vector<double> mass = lumped_masses(mesh);
+  for (const auto& [node, m] : s.point_masses) mass[node] += m;
+  const auto& de = model.discretes;
+  for (std::size_t e = 0; e < de.size(); ++e)
+    for (const model::Id nid : de.nodes[e])
+      if (const Index i = mesh.find_node(nid); !(mass[i] > 0.0))
+        throw InputError(de.pos[e], "N1-N2 of *ELEMENT_DISCRETE",
+                         "node " + std::to_string(nid) + " of discrete element " +
+                             std::to_string(de.id[e]) +
+                             " has no mass (no element with mass and no *ELEMENT_MASS on it)");
+}
+
 Setup build_setup(const model::Model& model) {
   Setup s;
   // The problem owns its copies: motions and loads point into these curves.
@@ -624,14 +643,12 @@ Setup build_setup(const model::Model& model) {
   mesh.x0.resize(nodes.size());
   mesh.y0.resize(nodes.size());
   mesh.z0.resize(nodes.size());
-  s.node_index.reserve(nodes.size());
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::size_t k = order[i];
     mesh.node_id[i] = nodes.id[k];
     mesh.x0[i] = nodes.x[k];
     mesh.y0[i] = nodes.y[k];
     mesh.z0[i] = nodes.z[k];
-    s.node_index[nodes.id[k]] = static_cast<Index>(i);
   }
 
   // One block per part, parts in id order, elements in id order within a part. A part holds
@@ -821,19 +838,18 @@ Setup build_setup(const model::Model& model) {
   // Constraints: *NODE TC codes and *BOUNDARY_SPC as fixed velocity components (rotational
   // components where the nodes carry rotations; a solid's node has none, as in LS-DYNA).
   const int dofs = mesh.rotations ? 6 : 3;
-  std::map<std::pair<Index, int>, const SourcePos*> fixed_at; ///< with the card that fixes it
+  std::map<std::pair<Index, int>, SourceLine> fixed_at; ///< with the card that fixes it
   static constexpr bool tc_mask[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
                                          {1, 1, 0}, {0, 1, 1}, {1, 0, 1}, {1, 1, 1}};
-  static const SourcePos no_pos;
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     const int tc = nodes.tc.empty() ? 0 : nodes.tc[k];
     const int rc = nodes.rc.empty() ? 0 : nodes.rc[k];
-    const Index i = s.node_index.at(nodes.id[k]);
-    const SourcePos& pos = k < nodes.pos.size() ? nodes.pos[k] : no_pos;
+    const Index i = mesh.find_node(nodes.id[k]);
+    const SourceLine pos = k < nodes.pos.size() ? nodes.pos[k] : SourceLine{};
     for (int d = 0; d < 3; ++d) {
-      if (tc > 0 && tc < 8 && tc_mask[tc][d]) fixed_at.emplace(std::pair{i, d}, &pos);
+      if (tc > 0 && tc < 8 && tc_mask[tc][d]) fixed_at.emplace(std::pair{i, d}, pos);
       if (mesh.rotations && rc > 0 && rc < 8 && tc_mask[rc][d])
-        fixed_at.emplace(std::pair{i, 3 + d}, &pos);
+        fixed_at.emplace(std::pair{i, 3 + d}, pos);
     }
   }
   std::vector<DofMotion> local_spcs;
@@ -850,7 +866,7 @@ Setup build_setup(const model::Model& model) {
       if (spc.dof[3] || spc.dof[4] || spc.dof[5])
         throw InputError(spc.pos, "DOFRX",
                          "rotations held in a local coordinate system are not supported");
-      const Mat3 axes = coordinate_axes(cs->second, mesh, s.node_index);
+      const Mat3 axes = coordinate_axes(cs->second, mesh);
       for (Index n : targets)
         for (int d = 0; d < 3; ++d)
           if (spc.dof[d])
@@ -859,7 +875,7 @@ Setup build_setup(const model::Model& model) {
     }
     for (Index n : targets) {
       for (int d = 0; d < dofs; ++d)
-        if (spc.dof[d]) fixed_at.emplace(std::pair{n, d}, &spc.pos);
+        if (spc.dof[d]) fixed_at.emplace(std::pair{n, d}, spc.pos.where());
     }
   }
   for (const auto& [nd, pos] : fixed_at)
@@ -892,7 +908,8 @@ Setup build_setup(const model::Model& model) {
             throw InputError(pm.pos, "DOF",
                              "node " + std::to_string(mesh.node_id[n]) +
                                  " already has a motion along a vector at the same time (" +
-                                 other->pos.file + ":" + std::to_string(other->pos.line) + ")");
+                                 other->pos.file.name() + ":" + std::to_string(other->pos.line) +
+                                 ")");
         prescribed_at[key].push_back(&pm);
         s.motions.push_back({n,
                              pm.dof == 4 ? DofMotion::along_vector : DofMotion::only_along_vector,
@@ -911,8 +928,8 @@ Setup build_setup(const model::Model& model) {
           if (pm.birth <= other->death && other->birth <= pm.death)
             throw InputError(pm.pos, "DOF",
                              "node " + std::to_string(mesh.node_id[n]) +
-                                 " also has a motion along a vector (" + other->pos.file + ":" +
-                                 std::to_string(other->pos.line) + ")");
+                                 " also has a motion along a vector (" + other->pos.file.name() +
+                                 ":" + std::to_string(other->pos.line) + ")");
       if (dof >= 3 && !rotation_node[n])
         throw InputError(pm.pos, "DOF",
                          "node " + std::to_string(mesh.node_id[n]) +
@@ -922,14 +939,15 @@ Setup build_setup(const model::Model& model) {
         throw InputError(pm.pos, "DOF",
                          "component " + std::to_string(pm.dof) + " of node " +
                              std::to_string(mesh.node_id[n]) + " is also fixed (" +
-                             f->second->file + ":" + std::to_string(f->second->line) + ")");
+                             f->second.file.name() + ":" + std::to_string(f->second.line) + ")");
       for (const auto* other : prescribed_at[key])
         if (pm.birth <= other->death && other->birth <= pm.death)
           throw InputError(pm.pos, "DOF",
                            "component " + std::to_string(pm.dof) + " of node " +
                                std::to_string(mesh.node_id[n]) +
                                " already has a prescribed motion at the same time (" +
-                               other->pos.file + ":" + std::to_string(other->pos.line) + ")");
+                               other->pos.file.name() + ":" + std::to_string(other->pos.line) +
+                               ")");
       prescribed_at[key].push_back(&pm);
       s.motions.push_back({n, dof, pm.vad, c, pm.sf, pm.birth, pm.death});
     }
@@ -987,7 +1005,7 @@ Setup build_setup(const model::Model& model) {
         throw InputError(pm.pos, "PID",
                          "rigid part " + std::to_string(r.pidc) + " moves with rigid part " +
                              std::to_string(r.pidl) + " (*CONSTRAINED_RIGID_BODIES at " +
-                             r.pos.file + ":" + std::to_string(r.pos.line) +
+                             r.pos.file.name() + ":" + std::to_string(r.pos.line) +
                              "): prescribe the motion of the lead part");
   }
   for (const auto& nrb : model.nodal_rigid_bodies) {
@@ -1619,6 +1637,7 @@ Setup build_setup(const model::Model& model) {
       }
     }
   }
+  check_discrete_masses(model, s);
   return s;
 }
 

@@ -146,7 +146,6 @@ struct Setup {
   model::Termination termination;
   model::Timestep timestep;
   Mesh mesh;
-  std::unordered_map<model::Id, Index> node_index;
   std::vector<DofMotion> motions; ///< SPCs first, then prescribed motions
   std::vector<BodyAcceleration> body;
   std::vector<PointLoad> point_loads; ///< *LOAD_NODE_POINT / _SET
@@ -179,7 +178,8 @@ struct Setup {
   };
   std::vector<PartDamping> part_damping;
   /// Initial nodal velocities (3 per node) and angular velocities (3 per node, meshes with
-  /// rotations; a generated rigid rotation gives every node its OMEGA n).
+  /// rotations; a generated rigid rotation gives every node its OMEGA n). The solver moves
+  /// them into its state when it is made: empty afterwards.
   std::vector<double> v0, w0;
 };
 

@@ -34,7 +34,7 @@ struct Trace {
 Trace run(const std::string& deck, double* v_end = nullptr) {
   solver::Solver s(io::read_deck_string(deck, "discrete.k"), {});
   Trace t;
-  const std::size_t i = s.setup().node_index.at(2);
+  const std::size_t i = s.setup().mesh.find_node(2);
   double u_prev = 0.0, t_prev = 0.0;
   EXPECT_EQ(s.run([&](const solver::Solver& sv, bool) {
     const double u = sv.state().nodes.x[i] - 1.0, time = sv.state().time;

@@ -54,7 +54,7 @@ double cantilever(int elform, int nx, int ny, double nu, bool plane_strain, doub
   EXPECT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
       << s.error_message();
   ratio = s.state().energy.ratio();
-  const auto tip = s.setup().node_index.at(id(nx, ny / 2, 0));
+  const auto tip = s.setup().mesh.find_node(id(nx, ny / 2, 0));
   const double w = s.state().nodes.y[tip] - h * (ny / 2) / ny;
   const double Ep = plane_strain ? E / (1.0 - nu * nu) : E, G = E / (2.0 * (1.0 + nu));
   return w / (P * L * L * L / (3.0 * Ep * I) + P * L / (5.0 / 6.0 * G * A));

@@ -291,7 +291,7 @@ TEST(LoadsAndMotion, SpcInALocalSystemMakesAnIncline) {
     ASSERT_EQ(sv.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
         << sv.error_message();
     const auto& n = sv.state().nodes;
-    const auto i = sv.setup().node_index.at(7);
+    const auto i = sv.setup().mesh.find_node(7);
     const double ux = n.x[i] - 1.0, uz = n.z[i] - 1.0;
     const double along = c * ux + s * uz, normal = -s * ux + c * uz;
     EXPECT_NEAR(along / (-0.5 * g * s * t * t), 1.0, 1e-9);

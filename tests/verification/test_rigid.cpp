@@ -268,13 +268,13 @@ TEST(NodalRigidBody, LinksTwoBarsKeepingMomentumAndEnergy) {
                "2.0e-5"),
       "link.k");
   solver::Solver s(m, {});
-  const auto& idx = s.setup().node_index;
+  const auto& mesh = s.setup().mesh;
   const std::vector<model::Id> link = {13, 14, 15, 16, 101, 102, 103, 104};
   auto distances = [&](const solver::NodalState& n) {
     std::vector<double> d;
     for (std::size_t a = 0; a < link.size(); ++a)
       for (std::size_t b = a + 1; b < link.size(); ++b) {
-        const auto i = idx.at(link[a]), j = idx.at(link[b]);
+        const auto i = mesh.find_node(link[a]), j = mesh.find_node(link[b]);
         d.push_back(std::hypot(n.x[i] - n.x[j], n.y[i] - n.y[j], n.z[i] - n.z[j]));
       }
     return d;
@@ -291,10 +291,10 @@ TEST(NodalRigidBody, LinksTwoBarsKeepingMomentumAndEnergy) {
   const auto& e = s.state().energy;
   const double balance = std::abs(e.total() - e.initial - e.external_work) / e.initial;
   EXPECT_LT(balance, 1e-4);
-  EXPECT_LT(s.state().nodes.vz[idx.at(116)], 0.9 * v) << "B slowed through the link";
+  EXPECT_LT(s.state().nodes.vz[mesh.find_node(116)], 0.9 * v) << "B slowed through the link";
   std::printf("nodal rigid body link: distances kept to %.1e, energy balance within %.1e of the "
               "initial energy, B's top at %.1f mm/s\n",
-              worst, balance, s.state().nodes.vz[idx.at(116)]);
+              worst, balance, s.state().nodes.vz[mesh.find_node(116)]);
 }
 
 TEST(NodalRigidBody, SpcAndPrescribedMotionAndExtraNodes) {
@@ -309,7 +309,7 @@ TEST(NodalRigidBody, SpcAndPrescribedMotionAndExtraNodes) {
         "held.k");
     solver::Solver s(m, {});
     ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal);
-    const auto i = s.setup().node_index.at(13);
+    const auto i = s.setup().mesh.find_node(13);
     EXPECT_EQ(s.state().nodes.vz[i], 0.0);
     EXPECT_EQ(s.state().nodes.z[i], 3.0);
   }
@@ -323,7 +323,7 @@ TEST(NodalRigidBody, SpcAndPrescribedMotionAndExtraNodes) {
     solver::Solver s(m, {});
     ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal);
     for (model::Id id : {101, 102, 103, 104}) {
-      const auto i = s.setup().node_index.at(id);
+      const auto i = s.setup().mesh.find_node(id);
       EXPECT_NEAR(s.state().nodes.vz[i], -500.0, 1e-9);
       EXPECT_NEAR(s.state().nodes.z[i], 4.0 - 500.0 * s.state().time, 1e-12);
     }
@@ -346,7 +346,7 @@ TEST(NodalRigidBody, SpcAndPrescribedMotionAndExtraNodes) {
     const auto bodies = s.rigid_bodies();
     ASSERT_EQ(bodies.size(), 1u);
     EXPECT_EQ(bodies[0].node_count(), 20u); // B's 16 nodes and A's 4 top nodes
-    const auto top = s.setup().node_index.at(13);
+    const auto top = s.setup().mesh.find_node(13);
     EXPECT_NEAR(s.state().nodes.vz[top], bodies[0].v()[2], 1e-9);
     const auto& e = s.state().energy;
     EXPECT_LT(std::abs(e.total() - e.initial - e.external_work) / e.initial, 1e-4);
@@ -364,10 +364,10 @@ TEST(SpotWeld, WeldsLinkTwoBarsAndMatchANodalRigidBody) {
   const std::string welds = "*CONSTRAINED_SPOTWELD\n13,101\n14,102\n15,103\n16,104\n";
   solver::Solver s(io::read_deck_string(two_bars(welds + slow, "2.0e-5"), "welds.k"), {});
   EXPECT_EQ(s.setup().rigid_bodies.size(), 4u);
-  const auto& idx = s.setup().node_index;
+  const auto& mesh = s.setup().mesh;
   auto gap = [&](model::Id a, model::Id b) {
     const auto& n = s.state().nodes;
-    const auto i = idx.at(a), j = idx.at(b);
+    const auto i = mesh.find_node(a), j = mesh.find_node(b);
     return std::hypot(n.x[i] - n.x[j], n.y[i] - n.y[j], n.z[i] - n.z[j]);
   };
   ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
@@ -375,7 +375,7 @@ TEST(SpotWeld, WeldsLinkTwoBarsAndMatchANodalRigidBody) {
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(gap(13 + k, 101 + k), 1.0, 1e-9);
   const auto& e = s.state().energy;
   EXPECT_LT(std::abs(e.total() - e.initial - e.external_work) / e.initial, 1e-4);
-  EXPECT_LT(s.state().nodes.vz[idx.at(116)], 900.0);
+  EXPECT_LT(s.state().nodes.vz[mesh.find_node(116)], 900.0);
 
   const std::string set = "*SET_NODE_LIST\n5\n13,14,15,16,101,102,103,104\n";
   solver::Solver g(
@@ -413,7 +413,7 @@ TEST(RigidBody, MergedRigidPartsMoveAsOne) {
   ASSERT_EQ(s.setup().rigid_bodies.size(), 1u);
   ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal);
   EXPECT_NEAR(s.rigid_bodies().at(0).mass(), 6.0 * 7.85e-9, 1e-20);
-  const auto i = s.setup().node_index.at(116);
+  const auto i = s.setup().mesh.find_node(116);
   EXPECT_NEAR(s.state().nodes.vz[i], -500.0, 1e-9);
   std::string bad = d;
   const std::string on_a = "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n1,3";
@@ -435,7 +435,7 @@ TEST(PointMass, PartMassIsSharedByTheNodesAsTheirMass) {
       (s.setup().mesh.node_id[i] > 100 ? b : a) += n.mass[i];
     EXPECT_NEAR(a / total, 1.0, 1e-12) << card;
     EXPECT_NEAR(b / bar_mass, 1.0, 1e-12) << card;
-    const auto end = s.setup().node_index.at(1), inner = s.setup().node_index.at(5);
+    const auto end = s.setup().mesh.find_node(1), inner = s.setup().mesh.find_node(5);
     EXPECT_NEAR(n.mass[inner] / n.mass[end], 2.0, 1e-12) << card;
   }
   EXPECT_THROW(solver::Solver(
@@ -498,7 +498,7 @@ TEST(Joint, RevoluteHingeMakesAPendulum) {
         io::read_deck_string(pendulum(joint, 0.0, 1.7 * period, period / 4000.0), "pend.k"), {});
     double w_prev = 0.0, t_prev = 0.0, worst_gap = 0.0;
     std::vector<double> up;
-    const auto i1 = s.setup().node_index.at(1), i2 = s.setup().node_index.at(101);
+    const auto i1 = s.setup().mesh.find_node(1), i2 = s.setup().mesh.find_node(101);
     ASSERT_EQ(s.run([&](const solver::Solver& sv, bool) {
       const double w = sv.rigid_bodies().at(1).omega()[2], t = sv.state().time;
       if (t > 0 && w_prev < 0 && w >= 0)

@@ -40,7 +40,7 @@ TEST(Rubber, MooneyRivlinUniaxialTension) {
     ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
         << s.error_message();
     const auto& n = s.state().nodes;
-    const auto at = [&](int id) { return s.setup().node_index.at(id); };
+    const auto at = [&](int id) { return s.setup().mesh.find_node(id); };
     const double l = n.x[at(7)], mu = n.y[at(7)];
     const auto& bs = s.state().blocks.at(0);
     const int points = elform == 2 ? 8 : 1;
@@ -97,7 +97,7 @@ TEST(Rubber, MooneyRivlinShellInUniaxialTension) {
   solver::Solver s(io::read_deck_string(d, "rubber_shell.k"), {});
   ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
       << s.error_message();
-  const double l = s.state().nodes.x[s.setup().node_index.at(3)];
+  const double l = s.state().nodes.x[s.setup().mesh.find_node(3)];
   const auto& bs = s.state().blocks.at(0);
   const int nsv = 6;
   for (int p = 0; p < 3; ++p) {

@@ -54,7 +54,7 @@ struct Strip {
 
 /// Tip node z of the strip's first row.
 double tip_z(const solver::Solver& s, const Strip& st) {
-  const auto i = s.setup().node_index.at(st.node(st.nx, 0));
+  const auto i = s.setup().mesh.find_node(st.node(st.nx, 0));
   return s.state().nodes.z[i];
 }
 
@@ -184,7 +184,7 @@ double twisted_beam(int elform, bool in_plane, double& ratio) {
   EXPECT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
       << s.error_message();
   ratio = s.state().energy.ratio();
-  const auto tip = s.setup().node_index.at(id(nx, 1));
+  const auto tip = s.setup().mesh.find_node(id(nx, 1));
   return in_plane ? s.state().nodes.z[tip] : s.state().nodes.y[tip];
 }
 
@@ -465,18 +465,18 @@ Clearance punch_clearance(const model::Model& m, contact::ContactForm form, doub
   solver::RunOptions o;
   o.contact_form = form;
   solver::Solver s(m, o);
-  const auto& idx = s.setup().node_index;
+  const auto& mesh = s.setup().mesh;
   Clearance c;
   const auto how = s.run([&](const solver::Solver& sv, bool last) {
     const auto& n = sv.state().nodes;
     for (int j = 0; j <= 4; ++j)
       for (int i = 0; i <= 4; ++i) {
-        const auto b = idx.at(1001 + i + 5 * j);
+        const auto b = mesh.find_node(1001 + i + 5 * j);
         const double x = -15.0 + 10.0 * i, y = -15.0 + 10.0 * j;
         const int ei = static_cast<int>(std::floor((x + 50.0) / 10.0));
         const int ej = static_cast<int>(std::floor((y + 50.0) / 10.0));
         const double u = (x + 50.0) / 10.0 - ei, w = (y + 50.0) / 10.0 - ej;
-        auto z = [&](int a, int c) { return n.z[idx.at(1 + (ei + a) + 11 * (ej + c))]; };
+        auto z = [&](int a, int c) { return n.z[mesh.find_node(1 + (ei + a) + 11 * (ej + c))]; };
         const double zp = (1 - u) * (1 - w) * z(0, 0) + u * (1 - w) * z(1, 0) + u * w * z(1, 1) +
                           (1 - u) * w * z(0, 1);
         c.worst = std::min(c.worst, (n.z[b] - zp) / h);
@@ -658,7 +658,7 @@ double plate_deflection(int elform, bool clamped, double q, double& ratio_min, d
     }
   const model::Model m = io::read_deck_string(d + seg + "*END\n", "plate.k");
   solver::Solver s(m, {});
-  const auto centre = s.setup().node_index.at(id(n / 2, n / 2));
+  const auto centre = s.setup().mesh.find_node(id(n / 2, n / 2));
   ratio_min = 1e9;
   ratio_max = -1e9;
   // The ratio from 1 % of the run on: in the first cycles of a load applied to a body at rest

@@ -161,7 +161,7 @@ TEST(TiedContact, ProjectedTieMovesNodesOntoTheSurface) {
     const auto& t = s.setup().ties.at(0);
     EXPECT_EQ(t.nodes.size(), 16u);
     EXPECT_NEAR(t.largest_gap, 2e-4, 1e-12);
-    const auto i = s.setup().node_index.at(1001 + 5); // an interior bottom node of the upper box
+    const auto i = s.setup().mesh.find_node(1001 + 5); // an interior bottom node of the upper box
     EXPECT_NEAR(s.state().nodes.z[i], offset ? 0.1002 : 0.1, 1e-12);
     EXPECT_EQ(t.moved, offset ? 0u : 16u);
   }
@@ -245,7 +245,7 @@ TEST(TiedContact, ShellEdgeTieCarriesATipMoment) {
   ASSERT_EQ(s.setup().ties.at(0).nodes.size(), 4u);
   ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
       << s.error_message();
-  const double w = s.state().nodes.z[s.setup().node_index.at(id2(n2, 0))];
+  const double w = s.state().nodes.z[s.setup().mesh.find_node(id2(n2, 0))];
   const double w_ref = -M * L * L / (2.0 * EI);
   EXPECT_NEAR(w / w_ref, 1.0, 0.02);
   EXPECT_NEAR(s.state().energy.ratio(), 1.0, 0.01);
@@ -265,7 +265,7 @@ TEST(TiedContact, RigidMasterMakesTheSlavesNodesOfTheBody) {
   EXPECT_TRUE(t.nodes.empty());
   EXPECT_EQ(t.to_rigid, 16u);
   const auto& body = s.setup().rigid_bodies.at(0).nodes;
-  EXPECT_TRUE(std::binary_search(body.begin(), body.end(), s.setup().node_index.at(1001)));
+  EXPECT_TRUE(std::binary_search(body.begin(), body.end(), s.setup().mesh.find_node(1001)));
 
   std::string r = bar_deck("*CONTACT_TIED_NODES_TO_SURFACE\n3,1,4,3\n", 1e-6, "");
   r.replace(r.find("upper\n2,1,1"), 11, "upper\n2,1,2");

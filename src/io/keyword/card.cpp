@@ -22,14 +22,14 @@ bool is_blank(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n';
 }
 
-/// The comma-separated tokens of a free-format line; `,,` gives an empty token.
-std::vector<std::string> split_free(std::string_view line) {
-  std::vector<std::string> tokens;
+/// The comma-separated tokens of a free-format line, trimmed; `,,` gives an empty token.
+std::vector<std::string_view> split_free(std::string_view line) {
+  std::vector<std::string_view> tokens;
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
     tokens.push_back(
-        trim(line.substr(start, comma == std::string_view::npos ? comma : comma - start)));
+        trim_view(line.substr(start, comma == std::string_view::npos ? comma : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -40,11 +40,15 @@ std::vector<std::string> split_free(std::string_view line) {
 
 } // namespace
 
-std::string trim(std::string_view text) {
+std::string_view trim_view(std::string_view text) {
   std::size_t b = 0, e = text.size();
   while (b < e && is_blank(text[b])) ++b;
   while (e > b && is_blank(text[e - 1])) --e;
-  return std::string(text.substr(b, e - b));
+  return text.substr(b, e - b);
+}
+
+std::string trim(std::string_view text) {
+  return std::string(trim_view(text));
 }
 
 std::string format_value(double value) {
@@ -64,52 +68,69 @@ int widen(int width, Format format) {
 }
 
 std::optional<double> parse_real(std::string_view text) {
-  const std::string s = trim(text);
+  const std::string_view s = trim_view(text);
   // Grammar: [sign] (digits [. [digits]] | . digits) [(E|D) [sign] digits | sign digits]
   std::size_t i = 0;
   const std::size_t n = s.size();
-  std::string mantissa;
-  if (i < n && (s[i] == '+' || s[i] == '-')) mantissa += s[i++];
+  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
   std::size_t digits = 0;
-  while (i < n && is_digit(s[i])) mantissa += s[i++], ++digits;
+  while (i < n && is_digit(s[i])) ++i, ++digits;
   if (i < n && s[i] == '.') {
-    mantissa += s[i++];
-    while (i < n && is_digit(s[i])) mantissa += s[i++], ++digits;
+    ++i;
+    while (i < n && is_digit(s[i])) ++i, ++digits;
   }
   if (digits == 0) return std::nullopt;
-  std::string exponent;
+  const std::size_t mantissa_end = i;
+  std::size_t exponent_begin = n; // the exponent's sign or first digit
+  bool negative_exponent = false;
   if (i < n) {
-    const char c = static_cast<char>(std::toupper(static_cast<unsigned char>(s[i])));
-    if (c == 'E' || c == 'D')
+    const char c = s[i];
+    if (c == 'E' || c == 'e' || c == 'D' || c == 'd')
       ++i;
-    else if (s[i] != '+' && s[i] != '-')
+    else if (c != '+' && c != '-')
       return std::nullopt;
-    if (i < n && (s[i] == '+' || s[i] == '-')) exponent += s[i++];
+    exponent_begin = i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) negative_exponent = s[i++] == '-';
     std::size_t exp_digits = 0;
-    while (i < n && is_digit(s[i])) exponent += s[i++], ++exp_digits;
+    while (i < n && is_digit(s[i])) ++i, ++exp_digits;
     if (exp_digits == 0 || i != n) return std::nullopt;
   }
-  // from_chars does not take a leading '+'.
-  std::string normal = mantissa[0] == '+' ? mantissa.substr(1) : mantissa;
-  if (!exponent.empty()) normal += "e" + exponent;
+  // from_chars takes neither a leading '+' nor a D or bare-sign exponent: the number in its
+  // form, `mantissa e exponent`, short ones on the stack.
+  const std::size_t skip = s[0] == '+' ? 1 : 0;
+  const std::string_view mantissa = s.substr(skip, mantissa_end - skip);
+  const std::string_view exponent = s.substr(exponent_begin);
+  char buffer[64];
+  std::string long_form;
+  const char* first = buffer;
+  std::size_t size = mantissa.size() + (exponent.empty() ? 0 : 1 + exponent.size());
+  if (size > sizeof buffer) {
+    long_form.resize(size);
+    first = long_form.data();
+  }
+  char* out = const_cast<char*>(first);
+  out = std::copy(mantissa.begin(), mantissa.end(), out);
+  if (!exponent.empty()) {
+    *out++ = 'e';
+    out = std::copy(exponent.begin(), exponent.end(), out);
+  }
   double value = 0;
-  const auto [end, ec] = std::from_chars(normal.data(), normal.data() + normal.size(), value);
+  const auto [end, ec] = std::from_chars(first, first + size, value);
   if (ec == std::errc::result_out_of_range) {
     // Underflow is harmless (the value is 0 to machine precision); overflow is not a number.
-    const bool negative_exponent = !exponent.empty() && exponent[0] == '-';
     if (!negative_exponent) return std::nullopt;
     return 0.0;
   }
-  if (ec != std::errc() || end != normal.data() + normal.size()) return std::nullopt;
+  if (ec != std::errc() || end != first + size) return std::nullopt;
   return value;
 }
 
 std::optional<Id> parse_integer(std::string_view text) {
-  const std::string s = trim(text);
+  const std::string_view s = trim_view(text);
   Id value = 0;
   const char* first = s.data() + (!s.empty() && s[0] == '+' ? 1 : 0);
   const auto [end, ec] = std::from_chars(first, s.data() + s.size(), value);
-  if (ec == std::errc() && end == s.data() + s.size()) return value;
+  if (ec == std::errc() && end == s.data() + s.size() && first != end) return value;
   const std::optional<double> r = parse_real(s);
   constexpr double limit = 9.007199254740992e15; // 2^53: every integer below is exact
   if (!r || *r != std::floor(*r) || std::abs(*r) > limit) return std::nullopt;
@@ -117,43 +138,55 @@ std::optional<Id> parse_integer(std::string_view text) {
 }
 
 bool Line::blank() const {
-  return std::all_of(pos.card.begin(), pos.card.end(), [](char c) { return is_blank(c); });
+  return std::all_of(text.begin(), text.end(), [](char c) { return is_blank(c); });
 }
 
 Card::Card(const Line& line, std::string_view keyword, Layout layout, Format format,
            const Parameters* parameters)
-    : pos_(&line.pos), keyword_(keyword), layout_(layout), values_(layout.size()) {
-  const std::string_view text = line.pos.card;
+    : line_(&line), keyword_(keyword), layout_(layout), values_(layout.size()) {
+  const std::string_view text = line.text;
   if (text.find(',') != std::string_view::npos) {
-    std::vector<std::string> tokens = split_free(text);
+    const std::vector<std::string_view> tokens = split_free(text);
     if (tokens.size() > layout.size())
-      throw InputError(*pos_, "",
-                       "free-format card of " + keyword_ + " has " + std::to_string(tokens.size()) +
-                           " fields, at most " + std::to_string(layout.size()) + " allowed");
-    std::move(tokens.begin(), tokens.end(), values_.begin());
+      throw InputError(pos(), "",
+                       "free-format card of " + std::string(keyword_) + " has " +
+                           std::to_string(tokens.size()) + " fields, at most " +
+                           std::to_string(layout.size()) + " allowed");
+    std::copy(tokens.begin(), tokens.end(), values_.begin());
   } else {
     std::size_t column = 0;
     for (std::size_t f = 0; f < layout.size(); ++f) {
       const auto width = static_cast<std::size_t>(widen(layout[f].width, format));
-      if (column < text.size()) values_[f] = trim(text.substr(column, width));
+      if (column < text.size()) values_[f] = trim_view(text.substr(column, width));
       column += width;
     }
   }
   if (parameters)
     for (std::size_t f = 0; f < layout.size(); ++f) {
-      const std::string& v = values_[f];
+      const std::string_view v = values_[f];
       const bool reference = !v.empty() && (v[0] == '&' || (v.size() > 1 && v[1] == '&'));
       if (!reference) continue;
-      if (auto value = parameters->substitute(v, *pos_, field(layout[f].name)))
-        values_[f] = std::move(*value);
+      if (auto value = parameters->substitute(v, pos(), field(layout[f].name))) {
+        if (!substituted_) substituted_ = std::make_unique<std::string[]>(layout.size());
+        substituted_[f] = std::move(*value);
+        values_[f] = substituted_[f];
+      }
     }
 }
 
 std::size_t Card::index(std::string_view name) const {
+  // Field names are a few characters: compared inline (a call to memcmp per field would cost
+  // more than the rest of reading a node card).
+  const auto same = [](std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (a[k] != b[k]) return false;
+    return true;
+  };
   for (std::size_t i = 0; i < layout_.size(); ++i)
-    if (layout_[i].name == name) return i;
+    if (same(layout_[i].name, name)) return i;
   throw std::logic_error("keyword reader: field " + std::string(name) +
-                         " is not in the layout of " + keyword_);
+                         " is not in the layout of " + std::string(keyword_));
 }
 
 bool Card::blank(std::string_view name) const {
@@ -161,24 +194,24 @@ bool Card::blank(std::string_view name) const {
 }
 
 std::string Card::text(std::string_view name) const {
-  return values_[index(name)];
+  return std::string(values_[index(name)]);
 }
 
 double Card::real(std::string_view name, double fallback) const {
-  const std::string& v = values_[index(name)];
+  const std::string_view v = values_[index(name)];
   if (v.empty()) return fallback;
   const std::optional<double> r = parse_real(v);
-  if (!r) throw error(name, "'" + v + "' is not a number");
+  if (!r) throw error(name, "'" + std::string(v) + "' is not a number");
   return *r;
 }
 
 Id Card::id(std::string_view name, Id fallback) const {
-  const std::string& v = values_[index(name)];
+  const std::string_view v = values_[index(name)];
   if (v.empty()) return fallback;
   const std::optional<Id> r = parse_integer(v);
   if (!r) {
-    if (parse_real(v)) throw error(name, "'" + v + "' is not an integer");
-    throw error(name, "'" + v + "' is not a number");
+    if (parse_real(v)) throw error(name, "'" + std::string(v) + "' is not an integer");
+    throw error(name, "'" + std::string(v) + "' is not a number");
   }
   return *r;
 }
@@ -186,7 +219,7 @@ Id Card::id(std::string_view name, Id fallback) const {
 int Card::integer(std::string_view name, int fallback) const {
   const Id v = id(name, fallback);
   if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
-    throw error(name, "'" + values_[index(name)] + "' is out of range");
+    throw error(name, "'" + text(name) + "' is out of range");
   return static_cast<int>(v);
 }
 
@@ -225,11 +258,11 @@ void Card::require_defaults(std::string_view feature,
 }
 
 std::string Card::field(std::string_view name) const {
-  return std::string(name) + " of " + keyword_;
+  return std::string(name) + " of " + std::string(keyword_);
 }
 
 InputError Card::error(std::string_view name, const std::string& message) const {
-  return InputError(*pos_, field(name), message);
+  return InputError(pos(), field(name), message);
 }
 
 InputError Card::unsupported(std::string_view name, const std::string& value_text) const {
@@ -263,7 +296,7 @@ std::string CardStream::next_title() {
   if (done())
     throw InputError(block_.pos, "",
                      block_.name + " ends before its title card " + std::to_string(next_ + 1));
-  return trim(block_.cards[next_++].pos.card);
+  return trim(block_.cards[next_++].text);
 }
 
 std::optional<Card> CardStream::next_id_card() {
@@ -275,7 +308,7 @@ std::optional<Card> CardStream::next_id_card() {
 void CardStream::expect_end() const {
   for (std::size_t i = next_; i < block_.cards.size(); ++i)
     if (!block_.cards[i].blank())
-      throw InputError(block_.cards[i].pos, "",
+      throw InputError(block_.cards[i].pos(), "",
                        "unexpected card " + std::to_string(i + 1) + " of " + block_.name);
 }
 

@@ -5,6 +5,7 @@
 #include "model/model.hpp"
 
 #include <initializer_list>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -31,10 +32,14 @@ std::optional<double> parse_real(std::string_view text);
 /// An integer, also written as an integral real (`2.0`, `2.`, `1e3`).
 std::optional<Id> parse_integer(std::string_view text);
 
-/// One data line of a deck with its position (pos.card is the line itself).
+/// One data line of a deck: a view of the deck's text (which outlives every block read from it)
+/// and its position.
 struct Line {
-  SourcePos pos;
+  std::string_view text; ///< without trailing blanks and carriage return
+  SourceLine where;
   bool blank() const;
+  /// The position with the card's text, for messages and for entities that keep their card.
+  SourcePos pos() const { return {where.file, where.line, std::string(text)}; }
 };
 
 /// One field of a card layout: its name as in the manual and its standard width.
@@ -53,8 +58,13 @@ public:
        const Parameters* parameters = nullptr);
   Card(Line&&, std::string_view, Layout, Format,
        const Parameters* = nullptr) = delete; // the card refers to its line
+  Card(Card&&) = default; // the views of `substituted_` stay valid: its strings do not move
+  Card& operator=(Card&&) = default;
+  Card(const Card&) = delete;
+  Card& operator=(const Card&) = delete;
 
-  const SourcePos& pos() const { return *pos_; }
+  SourcePos pos() const { return line_->pos(); }
+  SourceLine where() const { return line_->where; }
   bool blank(std::string_view name) const;
   std::string text(std::string_view name) const;
   double real(std::string_view name, double fallback = 0.0) const;
@@ -84,18 +94,21 @@ public:
 private:
   std::size_t index(std::string_view name) const;
 
-  const SourcePos* pos_; ///< the Line's, which outlives the card
-  std::string keyword_;
+  const Line* line_;         ///< outlives the card
+  std::string_view keyword_; ///< the block's name, which outlives the card
   Layout layout_;
-  std::vector<std::string> values_; ///< trimmed text of each field
+  /// Trimmed text of each field: a view of the line, or of `substituted_` for a field that
+  /// takes a parameter's value (allocated only then; its strings never move).
+  std::vector<std::string_view> values_;
+  std::unique_ptr<std::string[]> substituted_;
 };
 
 /// A keyword with its data cards (comment lines removed).
 struct Block {
   std::string name; ///< upper case, without the format suffix: "*MAT_ELASTIC_TITLE"
   Format format = Format::Standard;
-  SourcePos pos; ///< the keyword line
-  std::vector<Line> cards;
+  SourcePos pos;               ///< the keyword line
+  std::span<const Line> cards; ///< views of the split deck's lines
   /// The handler's keyword ("*SET_NODE_LIST" for "*SET_NODE_LIST_TITLE"), set by the dispatcher.
   std::string base;
   /// Option words after the handler's base name ("TITLE", "ID", "FINITE"), set by the dispatcher.
@@ -139,6 +152,8 @@ private:
 
 /// Text with leading and trailing blanks removed.
 std::string trim(std::string_view text);
+/// The same, as a view of `text`.
+std::string_view trim_view(std::string_view text);
 
 /// A number for a message: shortest form that reads back to the same value.
 std::string format_value(double value);

@@ -106,29 +106,37 @@ std::optional<Format> keyword_deck_format(const KeywordLine& k) {
   return format;
 }
 
-std::vector<std::string> split_lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    std::string line = text.substr(start, end - start);
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-    lines.push_back(std::move(line));
-    if (end == text.size()) break;
-    start = end + 1;
+/// The lines of a text in turn, each without its trailing blanks and carriage return. A last
+/// line without its newline counts; an empty last line does not.
+class LineCursor {
+public:
+  explicit LineCursor(std::string_view text) : text_(text) {}
+  bool next(std::string_view& line) {
+    if (start_ >= text_.size()) return false;
+    std::size_t end = text_.find('\n', start_);
+    if (end == std::string_view::npos) end = text_.size();
+    std::size_t e = end;
+    while (e > start_ && (text_[e - 1] == '\r' || text_[e - 1] == ' ')) --e;
+    line = text_.substr(start_, e - start_);
+    start_ = end + 1;
+    ++number_;
+    return true;
   }
-  if (!lines.empty() && lines.back().empty()) lines.pop_back();
-  return lines;
-}
+  int number() const { return number_; } ///< of the line last returned (1-based)
 
-bool is_keyword_line(const std::string& line) {
+private:
+  std::string_view text_;
+  std::size_t start_ = 0;
+  int number_ = 0;
+};
+
+bool is_keyword_line(std::string_view line) {
   return !line.empty() && line[0] == '*';
 }
 
 class Splitter {
 public:
-  explicit Splitter(std::vector<Block>& out) : out_(out) {}
+  explicit Splitter(SplitDeck& out) : out_(out) {}
 
   /// The master file, so that an include of it is reported as a cycle.
   void push_master(const fs::path& path) {
@@ -136,54 +144,60 @@ public:
     stack_.push_back(fs::weakly_canonical(path, ec));
   }
 
-  void split(const std::string& text, const std::string& file, const fs::path& dir, Format format) {
-    std::vector<std::string> lines = split_lines(text);
+  void split(const std::string& text, const SourceFile& file, const fs::path& dir, Format format) {
     // Lines before *KEYWORD are not keyword data; a file without *KEYWORD starts at its
     // first keyword.
-    std::size_t first = 0;
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      if (is_keyword_line(lines[i]) && parse_keyword_line(lines[i]).name.starts_with("*KEYWORD")) {
-        first = i;
+    int first = 1;
+    std::string_view line;
+    for (LineCursor c(text); c.next(line);)
+      if (is_keyword_line(line) && parse_keyword_line(line).name.starts_with("*KEYWORD")) {
+        first = c.number();
         break;
       }
-    }
+    // The file's data lines, in one array the blocks view (sized once: it never moves).
+    auto& data = *out_.lines.emplace_back(std::make_unique<std::vector<Line>>());
+    data.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
     std::vector<Block> blocks;
+    std::vector<std::size_t> begin; // each block's first line in `data`
     const int entry_section = section_;
-    for (std::size_t i = first; i < lines.size(); ++i) {
-      std::string& line = lines[i];
-      if (!line.empty() && line[0] == '$') continue;
-      const int number = static_cast<int>(i + 1);
+    LineCursor cursor(text);
+    while (cursor.next(line)) {
+      const int number = cursor.number();
+      if (number < first || (!line.empty() && line[0] == '$')) continue;
       if (is_keyword_line(line)) {
         const KeywordLine k = parse_keyword_line(line);
         if (k.name == "*END") break;
-        const int cid = check_keyword_words(k, SourcePos{file, number, line});
+        const SourcePos at{file, number, std::string(line)};
+        const int cid = check_keyword_words(k, at);
         if (k.name.starts_with("*KEYWORD"))
           if (const auto f = keyword_deck_format(k)) format = *f;
+        begin.push_back(data.size());
         // *CASE_BEGIN_n ... *CASE_END_n: the keywords between belong to case section n.
         if (k.name.starts_with("*CASE_BEGIN_") || k.name.starts_with("*CASE_END_")) {
-          const bool begin = k.name.starts_with("*CASE_BEGIN_");
-          const std::string n = k.name.substr(begin ? 12 : 10);
-          const SourcePos at{file, number, line};
+          const bool begin_section = k.name.starts_with("*CASE_BEGIN_");
+          const std::string n = k.name.substr(begin_section ? 12 : 10);
           if (n.empty() || n.size() > 9 || n.find_first_not_of("0123456789") != std::string::npos ||
               std::stoi(n) <= 0)
             throw InputError(at, "", k.name + ": the case section id must be a positive integer");
-          if (begin && section_ != 0)
+          if (begin_section && section_ != 0)
             throw InputError(at, "",
                              k.name + " inside case section " + std::to_string(section_) +
                                  " (sections do not nest)");
-          if (!begin && section_ != std::stoi(n))
+          if (!begin_section && section_ != std::stoi(n))
             throw InputError(at, "",
                              k.name + " without *CASE_BEGIN_" + n +
                                  (section_ ? " (section " + std::to_string(section_) + " is open)"
                                            : std::string()));
-          section_ = begin ? std::stoi(n) : 0;
-          blocks.push_back(Block{.name = "", .pos = at}); // a marker: no cards follow it
+          section_ = begin_section ? std::stoi(n) : 0;
+          Block marker; // no name: no cards may follow it
+          marker.pos = at;
+          blocks.push_back(std::move(marker));
           continue;
         }
         Block b;
         b.name = k.name;
         b.format = k.format.value_or(format);
-        b.pos = SourcePos{file, number, line};
+        b.pos = at;
         b.case_section = cid != 0 ? cid : section_;
         if (cid != 0 && section_ != 0 && cid != section_)
           throw InputError(b.pos, "",
@@ -191,18 +205,24 @@ public:
                                std::to_string(section_));
         blocks.push_back(std::move(b));
       } else if (!blocks.empty()) {
-        blocks.back().cards.push_back(Line{SourcePos{file, number, std::move(line)}});
+        data.push_back(Line{line, SourceLine{file, number}});
       }
     }
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+      const std::size_t end = k + 1 < blocks.size() ? begin[k + 1] : data.size();
+      blocks[k].cards = std::span<const Line>(data).subspan(begin[k], end - begin[k]);
+    }
+    while (cursor.next(line)) {
+    } // to the last line's number
     if (section_ != entry_section)
-      throw InputError(SourcePos{file, static_cast<int>(lines.size()), ""}, "",
+      throw InputError(SourcePos{file, cursor.number()}, "",
                        "*CASE_BEGIN_" + std::to_string(section_) + " without *CASE_END_" +
                            std::to_string(section_) + " in this file");
     for (Block& b : blocks) {
       if (b.name.empty()) { // a case section marker
         for (const Line& card : b.cards)
           if (!card.blank())
-            throw InputError(card.pos, "", "data line after *CASE_BEGIN_n or *CASE_END_n");
+            throw InputError(card.pos(), "", "data line after *CASE_BEGIN_n or *CASE_END_n");
         continue;
       }
       if (b.name == "*INCLUDE") {
@@ -214,7 +234,7 @@ public:
       } else if (b.name == "*INCLUDE_PATH" || b.name == "*INCLUDE_PATH_RELATIVE") {
         add_paths(b, dir);
       } else {
-        out_.push_back(std::move(b));
+        out_.blocks.push_back(std::move(b));
       }
     }
   }
@@ -225,7 +245,7 @@ private:
   void add_paths(const Block& b, const fs::path& dir) {
     for (const Line& card : b.cards) {
       if (card.blank()) continue;
-      const fs::path p(trim(card.pos.card));
+      const fs::path p(trim(card.text));
       paths_.push_back(p.is_absolute() || b.name == "*INCLUDE_PATH" ? p
                                                                     : (dir / p).lexically_normal());
     }
@@ -239,7 +259,7 @@ private:
     for (const Line& card : b.cards) {
       if (card.blank() && name.empty()) continue;
       if (!first) first = &card;
-      std::string part = card.pos.card;
+      std::string part(card.text);
       const bool continued = part.size() >= 2 && part.ends_with(" +");
       if (continued) part.resize(part.size() - 2);
       name += trim(part);
@@ -266,29 +286,31 @@ private:
       if (!fs::is_regular_file(path, ec)) continue;
       const fs::path canonical = fs::weakly_canonical(path, ec);
       if (std::find(stack_.begin(), stack_.end(), canonical) != stack_.end())
-        throw InputError(card.pos, "FILENAME of *INCLUDE",
+        throw InputError(card.pos(), "FILENAME of *INCLUDE",
                          "file '" + name + "' includes itself (include cycle)");
       // Includes nest through recursion: a bound keeps a chain of thousands of files from
       // overflowing the stack (real decks nest a handful deep).
       if (stack_.size() >= kMaxIncludeDepth)
-        throw InputError(card.pos, "FILENAME of *INCLUDE",
+        throw InputError(card.pos(), "FILENAME of *INCLUDE",
                          "includes nested more than " + std::to_string(kMaxIncludeDepth) +
                              " files deep");
-      const std::string text = read_deck_file(path.string(), &card.pos);
+      const SourcePos at = card.pos();
+      const std::string& text = *out_.texts.emplace_back(
+          std::make_shared<const std::string>(read_deck_file(path.string(), &at)));
       stack_.push_back(canonical);
-      split(text, path.string(), path.parent_path(), format);
+      split(text, SourceFile::on_disk(path.string()), path.parent_path(), format);
       stack_.pop_back();
       return;
     }
     std::string looked;
     for (const fs::path& p : candidates)
       looked += (looked.empty() ? "'" : ", '") + p.string() + "'";
-    throw InputError(card.pos, "FILENAME of *INCLUDE",
+    throw InputError(card.pos(), "FILENAME of *INCLUDE",
                      "include file '" + name + "' not found (looked for " + looked + ")");
   }
 
   static constexpr std::size_t kMaxIncludeDepth = 100;
-  std::vector<Block>& out_;
+  SplitDeck& out_;
   std::vector<fs::path> stack_;
   std::vector<fs::path> paths_; ///< *INCLUDE_PATH directories, in deck order
   int section_ = 0;             ///< the open *CASE_BEGIN_n section (0: none)
@@ -296,13 +318,16 @@ private:
 
 } // namespace
 
-std::vector<Block> split_deck(const std::string& text, const std::string& file,
-                              const std::string& base_dir, bool file_is_path) {
-  std::vector<Block> blocks;
-  Splitter splitter(blocks);
+SplitDeck split_deck(std::string text, const std::string& file, const std::string& base_dir,
+                     bool file_is_path) {
+  SplitDeck deck;
+  Splitter splitter(deck);
   if (file_is_path) splitter.push_master(file);
-  splitter.split(text, file, fs::path(base_dir), Format::Standard);
-  return blocks;
+  const auto main = deck.texts.emplace_back(std::make_shared<const std::string>(std::move(text)));
+  splitter.split(*main,
+                 file_is_path ? SourceFile::on_disk(file) : SourceFile::in_memory(file, main),
+                 fs::path(base_dir), Format::Standard);
+  return deck;
 }
 
 std::string read_deck_file(const std::string& path, const SourcePos* include) {

@@ -3,6 +3,7 @@
 /// block into the model. The dispatch table is in reader.cpp.
 #include "io/keyword/card.hpp"
 #include "io/keyword/reader.hpp"
+#include "model/id_index.hpp"
 
 #include <map>
 #include <string>
@@ -15,10 +16,10 @@ namespace crumple::io::keyword {
 struct ReadContext {
   model::Model& model;
   const ReadOptions& options;
-  std::unordered_map<Id, std::size_t> node_index{};     ///< node id -> index in model.nodes
-  std::unordered_map<Id, std::size_t> solid_index{};    ///< element id -> index in model.solids
-  std::unordered_map<Id, std::size_t> shell_index{};    ///< element id -> index in model.shells
-  std::unordered_map<Id, std::size_t> discrete_index{}; ///< element id -> index in discretes
+  /// Element id -> index in model.solids and model.shells, made once every block is read
+  /// (index_elements, which also finds repeated node and element ids).
+  model::IdIndex solid_index{};
+  model::IdIndex shell_index{};
   int rigid_walls_read = 0; ///< *RIGIDWALL_PLANAR keywords read (default ids 1, 2, ...)
   int contacts_read = 0;    ///< *CONTACT_* keywords read (default ids 1, 2, ...)
   /// Per entry of model.geometric_walls, the cards checked once the deck is read
@@ -87,20 +88,23 @@ struct ReadContext {
 
 /// Error for a second definition of an id: names both places.
 InputError duplicate_error(const Card& card, std::string_view field, std::string_view what, Id id,
-                           const SourcePos& first);
+                           const SourceLine& first);
 
 /// Inserts `value` under `id` into a map of entities that carry `pos`; a repeated id is an error.
 template <class Map>
 void insert_unique(Map& map, Id id, typename Map::mapped_type value, const Card& card,
                    std::string_view field, std::string_view what) {
   const auto [it, inserted] = map.emplace(id, std::move(value));
-  if (!inserted) throw duplicate_error(card, field, what, id, it->second.pos);
+  if (!inserted) throw duplicate_error(card, field, what, id, it->second.pos.where());
 }
 
 using Handler = void (*)(ReadContext&, const Block&);
 
 // read_mesh.cpp
 void read_node(ReadContext& ctx, const Block& block);
+/// Once every block is read: the element indexes of `ctx`; repeated node or element ids are an
+/// error at the later card.
+void index_elements(ReadContext& ctx);
 void read_element_solid(ReadContext& ctx, const Block& block);
 void read_part(ReadContext& ctx, const Block& block);
 void read_section_solid(ReadContext& ctx, const Block& block);

@@ -110,7 +110,7 @@ private:
     if (i_ == start) fail("unexpected '" + std::string(1, s_[i_]) + "'");
     const std::string name = upper(s_.substr(start, i_ - start));
     if (take('(')) return call(name);
-    const Parameter* p = p_.find(name, pos_.file);
+    const Parameter* p = p_.find(name, pos_.file.name());
     if (!p) fail("parameter " + name + " is not defined");
     if (p->type == 'C') fail("parameter " + name + " is a character parameter");
     return p->value;
@@ -223,13 +223,14 @@ void Parameters::define(const std::string& name, Parameter p, bool local,
                          "' (the first column: R real, I integer, C character)");
   Parameter* old = nullptr;
   if (local) {
-    if (const auto it = local_.find({p.pos.file, name}); it != local_.end()) old = &it->second;
+    if (const auto it = local_.find({p.pos.file.name(), name}); it != local_.end())
+      old = &it->second;
   } else if (const auto it = global_.find(name); it != global_.end()) {
     old = &it->second;
   }
   if (!old) {
     if (local)
-      local_.emplace(std::pair{p.pos.file, name}, std::move(p));
+      local_.emplace(std::pair{p.pos.file.name(), name}, std::move(p));
     else
       global_.emplace(name, std::move(p));
     return;
@@ -242,7 +243,7 @@ void Parameters::define(const std::string& name, Parameter p, bool local,
   }
   throw InputError(p.pos, field,
                    "parameter " + name + " defined again with another value (first at " +
-                       old->pos.file + ":" + std::to_string(old->pos.line) +
+                       old->pos.file.name() + ":" + std::to_string(old->pos.line) +
                        "); *PARAMETER_DUPLICATION chooses which one holds");
 }
 
@@ -267,7 +268,8 @@ void Parameters::read(const std::vector<Block>& blocks) {
     const std::string kw = b.name;
     for (const Line& line : b.cards) {
       if (line.blank()) continue;
-      const std::string& text = line.pos.card;
+      const std::string text(line.text);
+      const SourcePos at = line.pos();
       if (expression) {
         // PRMR (A10) EXPRESSION (A70); free format: the name, a comma, the expression.
         std::string head = text.substr(0, std::min<std::size_t>(10, text.size()));
@@ -279,15 +281,15 @@ void Parameters::read(const std::vector<Block>& blocks) {
         char type;
         std::string name;
         if (!type_and_name(head, type, name))
-          throw InputError(line.pos, "PRMR of " + kw, "parameter without a name");
+          throw InputError(at, "PRMR of " + kw, "parameter without a name");
         const std::string field = "EXPRESSION of " + kw;
         const std::string expr = trim(rest);
         if (type == 'C') {
-          define(name, make('C', expr, line.pos, field), local, field);
+          define(name, make('C', expr, at, field), local, field);
           continue;
         }
-        const double v = evaluate_expression(expr, *this, line.pos, field);
-        define(name, make(type, format_value(v), line.pos, field), local, field);
+        const double v = evaluate_expression(expr, *this, at, field);
+        define(name, make(type, format_value(v), at, field), local, field);
         continue;
       }
       // Up to four pairs per card: "R name" (A10) and the value (A10).
@@ -324,8 +326,8 @@ void Parameters::read(const std::vector<Block>& blocks) {
         const std::string vf = "VAL" + std::to_string(k / 2 + 1) + " of " + kw;
         const std::string value = k + 1 < f.size() ? f[k + 1] : "";
         if (value.empty() && type != 'C')
-          throw InputError(line.pos, vf, "parameter " + name + " has no value");
-        define(name, make(type, value, line.pos, vf), local, pf);
+          throw InputError(at, vf, "parameter " + name + " has no value");
+        define(name, make(type, value, at, vf), local, pf);
       }
     }
   }
@@ -339,7 +341,7 @@ const Parameter* Parameters::find(std::string_view name, const std::string& file
   return it == global_.end() ? nullptr : &it->second;
 }
 
-std::optional<std::string> Parameters::substitute(const std::string& value, const SourcePos& pos,
+std::optional<std::string> Parameters::substitute(std::string_view value, const SourcePos& pos,
                                                   const std::string& field) const {
   std::size_t at = 0;
   bool negative = false;
@@ -348,8 +350,8 @@ std::optional<std::string> Parameters::substitute(const std::string& value, cons
     at = 1;
   }
   if (at >= value.size() || value[at] != '&') return std::nullopt;
-  const std::string name = trim(std::string_view(value).substr(at + 1));
-  const Parameter* p = find(name, pos.file);
+  const std::string name = trim(value.substr(at + 1));
+  const Parameter* p = find(name, pos.file.name());
   if (!p) throw InputError(pos, field, "parameter " + upper(name) + " is not defined (*PARAMETER)");
   if (!negative) return p->text;
   if (p->type == 'C')

@@ -33,7 +33,7 @@ public:
   /// For a field's text: the text it stands for when it is a reference (`&NAME`, `-&NAME`,
   /// `+&NAME`), nullopt when it is not one. Throws (naming `field`) for an undefined name or
   /// the negative of a character parameter.
-  std::optional<std::string> substitute(const std::string& value, const SourcePos& pos,
+  std::optional<std::string> substitute(std::string_view value, const SourcePos& pos,
                                         const std::string& field) const;
   bool empty() const { return global_.empty() && local_.empty(); }
 

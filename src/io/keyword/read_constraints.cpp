@@ -39,7 +39,7 @@ void read_constrained_nodal_rigid_body(ReadContext& ctx, const Block& block) {
     for (const auto& other : ctx.model.nodal_rigid_bodies)
       if (other.pid == b.pid)
         throw c.error("PID", "nodal rigid body " + std::to_string(b.pid) +
-                                 " defined twice (first at " + other.pos.file + ":" +
+                                 " defined twice (first at " + other.pos.file.name() + ":" +
                                  std::to_string(other.pos.line) + ")");
     ctx.model.nodal_rigid_bodies.push_back(std::move(b));
   }

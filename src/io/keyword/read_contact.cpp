@@ -130,7 +130,7 @@ void read_contact_automatic(ReadContext& ctx, const Block& block) {
     // same switch as card C's.
     const Card m1 = cards.next(mpp1);
     ci.ignore = contact_ignore(m1);
-    if (!cards.done() && cards.peek().pos.card.starts_with("&")) cards.next_title();
+    if (!cards.done() && cards.peek().text.starts_with("&")) cards.next_title();
   }
 
   const Card c = cards.next(card1);
@@ -258,7 +258,7 @@ void read_contact_automatic(ReadContext& ctx, const Block& block) {
     if (other.id == ci.id)
       throw InputError(id_card ? id_card->pos() : ci.pos, id_card ? id_card->field("CID") : "",
                        "duplicate contact id " + std::to_string(ci.id) + " (first defined at " +
-                           other.pos.file + ":" + std::to_string(other.pos.line) + ")");
+                           other.pos.file.name() + ":" + std::to_string(other.pos.line) + ")");
   ctx.model.contacts.push_back(std::move(ci));
 }
 

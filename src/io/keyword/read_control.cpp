@@ -10,7 +10,7 @@ namespace {
 void check_once(const SourcePos& first, const Block& block) {
   if (first.line != 0)
     throw InputError(block.pos, "",
-                     block.name + " given twice (first at " + first.file + ":" +
+                     block.name + " given twice (first at " + first.file.name() + ":" +
                          std::to_string(first.line) + ")");
 }
 

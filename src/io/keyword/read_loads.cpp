@@ -222,7 +222,7 @@ void read_load_body_parts(ReadContext& ctx, const Block& block) {
   if (ctx.model.body_load_parts != 0)
     throw InputError(block.pos, "",
                      "*LOAD_BODY_PARTS given twice (first at " +
-                         ctx.model.body_load_parts_pos.file + ":" +
+                         ctx.model.body_load_parts_pos.file.name() + ":" +
                          std::to_string(ctx.model.body_load_parts_pos.line) + ")");
   CardStream cards(block);
   const Card c = cards.next(layout);
@@ -383,7 +383,7 @@ void read_rigidwall_planar(ReadContext& ctx, const Block& block) {
     if (other.id == w.id)
       throw InputError(id_card ? id_card->pos() : w.pos, id_card ? "ID of " + block.name : "",
                        "duplicate rigid wall id " + std::to_string(w.id) + " (first defined at " +
-                           other.pos.file + ":" + std::to_string(other.pos.line) + ")");
+                           other.pos.file.name() + ":" + std::to_string(other.pos.line) + ")");
   ctx.model.rigid_walls.push_back(std::move(w));
 }
 
@@ -508,8 +508,8 @@ void number_geometric_walls(ReadContext& ctx) {
     if (!given) w.id = planar + static_cast<Id>(i) + 1;
     const auto [it, inserted] = defined.emplace(w.id, w.pos);
     if (inserted) continue;
-    const std::string first =
-        " (first defined at " + it->second.file + ":" + std::to_string(it->second.line) + ")";
+    const std::string first = " (first defined at " + it->second.file.name() + ":" +
+                              std::to_string(it->second.line) + ")";
     if (given)
       throw InputError(cards.id_pos, cards.id_field,
                        "duplicate rigid wall id " + std::to_string(w.id) + first);

@@ -25,8 +25,6 @@ int constraint_code(const Card& card, std::string_view field) {
 void add_solid(ReadContext& ctx, const Card& first, const Card& nodes) {
   const Id eid = first.positive_id("EID");
   model::SolidElements& s = ctx.model.solids;
-  const auto [it, inserted] = ctx.solid_index.emplace(eid, s.size());
-  if (!inserted) throw duplicate_error(first, "EID", "element", eid, s.pos[it->second]);
   std::array<Id, 8> n{};
   static constexpr std::string_view names[8] = {"N1", "N2", "N3", "N4", "N5", "N6", "N7", "N8"};
   for (int i = 0; i < 8; ++i) n[i] = nodes.id(names[i]);
@@ -36,10 +34,34 @@ void add_solid(ReadContext& ctx, const Card& first, const Card& nodes) {
   s.id.push_back(eid);
   s.part.push_back(first.id("PID"));
   s.nodes.push_back(n);
-  s.pos.push_back(first.pos());
+  s.pos.push_back(first.where());
+}
+
+/// Error at the first repeated id of `ids` (positions `pos`): named as `field`, `what`.
+void check_unique(const model::IdIndex& index, const std::vector<Id>& ids,
+                  const std::vector<SourceLine>& pos, const char* field, const char* what) {
+  if (const auto r = index.first_repeat()) {
+    const SourceLine& first = pos[r->first];
+    throw InputError(pos[r->second], field,
+                     std::string("duplicate ") + what + " id " + std::to_string(ids[r->second]) +
+                         " (first defined at " + first.file.name() + ":" +
+                         std::to_string(first.line) + ")");
+  }
 }
 
 } // namespace
+
+void index_elements(ReadContext& ctx) {
+  const model::Model& m = ctx.model;
+  check_unique(model::IdIndex(m.nodes.id), m.nodes.id, m.nodes.pos, "NID of *NODE", "node");
+  ctx.solid_index = model::IdIndex(m.solids.id);
+  check_unique(ctx.solid_index, m.solids.id, m.solids.pos, "EID of *ELEMENT_SOLID", "element");
+  ctx.shell_index = model::IdIndex(m.shells.id);
+  check_unique(ctx.shell_index, m.shells.id, m.shells.pos, "EID of *ELEMENT_SHELL",
+               "shell element");
+  check_unique(model::IdIndex(m.discretes.id), m.discretes.id, m.discretes.pos,
+               "EID of *ELEMENT_DISCRETE", "discrete element");
+}
 
 void read_node(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef layout[] = {{"NID", 8}, {"X", 16}, {"Y", 16},
@@ -54,8 +76,6 @@ void read_node(ReadContext& ctx, const Block& block) {
   for (CardStream cards(block); cards.more();) {
     const Card c = cards.next(layout);
     const Id nid = c.positive_id("NID");
-    const auto [it, inserted] = ctx.node_index.emplace(nid, nodes.size());
-    if (!inserted) throw duplicate_error(c, "NID", "node", nid, nodes.pos[it->second]);
     nodes.id.push_back(nid);
     for (const std::string_view f : {"X", "Y", "Z"}) {
       // Far beyond any unit system: lengths, areas and volumes of such numbers overflow.
@@ -66,7 +86,7 @@ void read_node(ReadContext& ctx, const Block& block) {
     }
     nodes.tc.push_back(constraint_code(c, "TC"));
     nodes.rc.push_back(constraint_code(c, "RC"));
-    nodes.pos.push_back(c.pos());
+    nodes.pos.push_back(c.where());
   }
 }
 
@@ -119,8 +139,6 @@ void read_element_shell(ReadContext& ctx, const Block& block) {
   for (CardStream cards(block); cards.more();) {
     const Card c = cards.next(layout);
     const Id eid = c.positive_id("EID");
-    const auto [it, inserted] = ctx.shell_index.emplace(eid, s.size());
-    if (!inserted) throw duplicate_error(c, "EID", "shell element", eid, s.pos[it->second]);
     for (std::string_view extra : {"N5", "N6", "N7", "N8"})
       if (c.id(extra) != 0)
         throw c.error(extra, "8-node shells are not supported (only 3- and 4-node shells)");
@@ -129,7 +147,7 @@ void read_element_shell(ReadContext& ctx, const Block& block) {
     s.id.push_back(eid);
     s.part.push_back(c.id("PID"));
     s.nodes.push_back(nodes);
-    s.pos.push_back(c.pos());
+    s.pos.push_back(c.where());
     if (with_thickness) {
       const Card t = cards.next(thickness);
       t.require_zero("BETA", "a material angle (BETA) on a shell");
@@ -195,7 +213,7 @@ void read_section_shell(ReadContext& ctx, const Block& block) {
     t.require_zero("EDGSET", "an edge node set (EDGSET)");
     s.pos = c.pos();
     if (ctx.model.sections.contains(s.id))
-      throw duplicate_error(c, "SECID", "section", s.id, ctx.model.sections.at(s.id).pos);
+      throw duplicate_error(c, "SECID", "section", s.id, ctx.model.sections.at(s.id).pos.where());
     insert_unique(ctx.model.shell_sections, s.id, std::move(s), c, "SECID", "section");
   }
 }
@@ -253,7 +271,8 @@ void read_section_solid(ReadContext& ctx, const Block& block) {
   s.pos = c.pos();
   cards.expect_end();
   if (ctx.model.shell_sections.contains(s.id))
-    throw duplicate_error(c, "SECID", "section", s.id, ctx.model.shell_sections.at(s.id).pos);
+    throw duplicate_error(c, "SECID", "section", s.id,
+                          ctx.model.shell_sections.at(s.id).pos.where());
   insert_unique(ctx.model.sections, s.id, std::move(s), c, "SECID", "section");
 }
 
@@ -266,8 +285,6 @@ void read_element_discrete(ReadContext& ctx, const Block& block) {
   for (CardStream cards(block); cards.more();) {
     const Card c = cards.next(layout);
     const Id eid = c.positive_id("EID");
-    const auto [it, inserted] = ctx.discrete_index.emplace(eid, d.size());
-    if (!inserted) throw duplicate_error(c, "EID", "discrete element", eid, d.pos[it->second]);
     c.require_zero("VID", "orientation vector (the spring acts along its nodes' axis)");
     c.integer("PF");
     const Id n1 = c.positive_id("N1"), n2 = c.positive_id("N2");
@@ -278,7 +295,7 @@ void read_element_discrete(ReadContext& ctx, const Block& block) {
     d.nodes.push_back({n1, n2});
     d.scale.push_back(sc == 0 ? 1.0 : sc);
     d.offset.push_back(c.real("OFFSET"));
-    d.pos.push_back(c.pos());
+    d.pos.push_back(c.where());
   }
 }
 

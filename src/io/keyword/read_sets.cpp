@@ -437,11 +437,11 @@ void expand_element_sets_and_shell_loads(ReadContext& ctx) {
       elements = it->second.elements;
     }
     for (const Id e : elements) {
-      const auto it = ctx.shell_index.find(e);
-      if (it == ctx.shell_index.end())
+      const std::size_t k = ctx.shell_index.find(e);
+      if (k == model::IdIndex::npos)
         throw InputError(sp.pos, sp.field, "undefined shell element " + std::to_string(e));
       model::SegmentPressure p;
-      p.segment = m.shells.nodes[it->second];
+      p.segment = m.shells.nodes[k];
       p.lcid = sp.lcid;
       p.sf = sp.sf;
       p.at = sp.at;

@@ -15,9 +15,9 @@ namespace crumple::io {
 namespace keyword {
 
 InputError duplicate_error(const Card& card, std::string_view field, std::string_view what, Id id,
-                           const SourcePos& first) {
+                           const SourceLine& first) {
   return card.error(field, "duplicate " + std::string(what) + " id " + std::to_string(id) +
-                               " (first defined at " + first.file + ":" +
+                               " (first defined at " + first.file.name() + ":" +
                                std::to_string(first.line) + ")");
 }
 
@@ -243,8 +243,8 @@ const KeywordEntry* find_handler(Block& block) {
   return best;
 }
 
-model::Model read_blocks(std::vector<Block> blocks, const std::string& deck_file,
-                         const ReadOptions& options) {
+model::Model read_blocks(SplitDeck deck, const std::string& deck_file, const ReadOptions& options) {
+  std::vector<Block>& blocks = deck.blocks;
   model::Model m;
   m.deck_file = deck_file;
   ReadContext ctx{.model = m, .options = options};
@@ -252,12 +252,15 @@ model::Model read_blocks(std::vector<Block> blocks, const std::string& deck_file
   Parameters parameters;
   parameters.read(blocks);
   // The fingerprint of what the model is read from: every keyword and card, and the case.
-  std::uint64_t hash = fnv1a(nullptr, 0);
-  if (options.deck_case) hash = fnv1a(&options.deck_case->id, sizeof options.deck_case->id, hash);
+  std::uint64_t hash = hash64(nullptr, 0);
+  const auto add = [&hash](std::string_view text) { // its length too: "ab" "c" is not "a" "bc"
+    const std::uint64_t n = text.size();
+    hash = hash64(&n, sizeof n, hash64(text.data(), text.size(), hash));
+  };
+  if (options.deck_case) hash = hash64(&options.deck_case->id, sizeof options.deck_case->id, hash);
   for (const Block& block : blocks) {
-    hash = fnv1a(block.name.data(), block.name.size() + 1, hash);
-    for (const Line& line : block.cards)
-      hash = fnv1a(line.pos.card.data(), line.pos.card.size() + 1, hash);
+    add(block.name);
+    for (const Line& line : block.cards) add(line.text);
   }
   m.source_hash = hash;
   for (Block& block : blocks) {
@@ -295,6 +298,8 @@ model::Model read_blocks(std::vector<Block> blocks, const std::string& deck_file
     if (entry->read == read_ignored && block.base != "*KEYWORD" && block.base != "*PARAMETER")
       m.no_effect.push_back(block.pos);
   }
+  deck = {}; // the deck's text is read: the model keeps what it needs
+  index_elements(ctx);
   expand_node_ranges(ctx);
   expand_set_ranges_and_additions(ctx);
   expand_element_sets_and_shell_loads(ctx);
@@ -311,6 +316,40 @@ model::Model read_blocks(std::vector<Block> blocks, const std::string& deck_file
 
 namespace {
 
+/// Whether the file `path` holds "*CASE" (any case) anywhere: whether it may be a deck of
+/// several analyses. A file that is not one to read (missing, a device, too large) says yes:
+/// reading it reports why.
+bool mentions_case(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return true;
+  std::uintmax_t left = std::filesystem::file_size(path, ec); // a file that grows: up to here
+  if (ec || left > keyword::kMaxDeckFileBytes) return true;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return true;
+  constexpr std::size_t chunk = std::size_t{1} << 20, keep = 4; // "*CAS" may end a chunk
+  std::string buffer(chunk + keep, '\0');
+  std::size_t held = 0;
+  while (left > 0 && in) {
+    const auto want = static_cast<std::streamsize>(std::min<std::uintmax_t>(chunk, left));
+    in.read(buffer.data() + held, want);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    left -= got;
+    const std::size_t n = held + got;
+    for (std::size_t p = buffer.find('*'); p != std::string::npos && p < n;
+         p = buffer.find('*', p + 1)) {
+      if (p + 5 > n) break; // may continue in the next chunk
+      bool match = true;
+      for (std::size_t k = 0; k < 4 && match; ++k)
+        match = std::toupper(static_cast<unsigned char>(buffer[p + 1 + k])) == "CASE"[k];
+      if (match) return true;
+    }
+    held = std::min(keep, n);
+    std::copy(buffer.begin() + static_cast<std::ptrdiff_t>(n - held),
+              buffer.begin() + static_cast<std::ptrdiff_t>(n), buffer.begin());
+  }
+  return in.bad();
+}
+
 /// The text of the deck file `path` and the folder its includes are resolved against.
 std::string deck_text(const std::string& path, std::string& dir) {
   std::string text = keyword::read_deck_file(path);
@@ -323,8 +362,8 @@ std::string deck_text(const std::string& path, std::string& dir) {
 
 model::Model read_deck(const std::string& path, const ReadOptions& options) {
   std::string dir;
-  const std::string text = deck_text(path, dir);
-  return keyword::read_blocks(keyword::split_deck(text, path, dir, true), path, options);
+  std::string text = deck_text(path, dir);
+  return keyword::read_blocks(keyword::split_deck(std::move(text), path, dir, true), path, options);
 }
 
 void read_restart_deck(const std::string& path, model::Model& m) {
@@ -341,8 +380,8 @@ void read_restart_deck(const std::string& path, model::Model& m) {
                                                  "*DATABASE_BINARY_D3DUMP",
                                                  "*DATABASE_BINARY_RUNRSF"};
   std::string dir;
-  const std::string text = deck_text(path, dir);
-  std::vector<keyword::Block> blocks = keyword::split_deck(text, path, dir, true);
+  keyword::SplitDeck deck = keyword::split_deck(deck_text(path, dir), path, dir, true);
+  std::vector<keyword::Block>& blocks = deck.blocks;
   keyword::Parameters parameters;
   parameters.read(blocks);
   const ReadOptions options;
@@ -376,21 +415,17 @@ void read_restart_deck(const std::string& path, model::Model& m) {
 }
 
 std::vector<DeckCase> read_cases(const std::string& path) {
-  std::string dir;
   // A deck without "*CASE" in its main file is one analysis: no need to split it twice (a
-  // *CASE in an included file is still refused when the deck is read).
+  // *CASE in an included file is still refused when the deck is read). The file is scanned a
+  // piece at a time, not held.
+  if (!mentions_case(path)) return {};
+  std::string dir;
   const std::string t = deck_text(path, dir);
-  bool any = false;
-  for (std::size_t p = t.find('*'); p != std::string::npos && !any; p = t.find('*', p + 1)) {
-    any = p + 5 <= t.size();
-    for (std::size_t k = 0; k < 4 && any; ++k)
-      any = std::toupper(static_cast<unsigned char>(t[p + 1 + k])) == "CASE"[k];
-  }
-  if (!any) return {};
   std::vector<DeckCase> cases;
   std::vector<int> used_sections;
   bool sections = false;
-  for (const keyword::Block& b : keyword::split_deck(t, path, dir, true)) {
+  const keyword::SplitDeck deck = keyword::split_deck(t, path, dir, true);
+  for (const keyword::Block& b : deck.blocks) {
     sections = sections || b.case_section != 0;
     if (b.case_section != 0) used_sections.push_back(b.case_section);
     if (b.name != "*CASE") continue;
@@ -399,7 +434,7 @@ std::vector<DeckCase> read_cases(const std::string& path) {
     bool first = true;
     for (const keyword::Line& line : b.cards) {
       if (line.blank()) continue;
-      std::string t = line.pos.card;
+      std::string t(line.text);
       std::replace(t.begin(), t.end(), ',', ' ');
       std::istringstream words(t);
       std::vector<std::string> w;
@@ -410,16 +445,16 @@ std::vector<DeckCase> read_cases(const std::string& path) {
       };
       if (first) {
         if (!integer(w[0]) || std::stoi(w[0]) <= 0)
-          throw InputError(line.pos, "CASEID of *CASE", "a case id must be a positive integer");
+          throw InputError(line.pos(), "CASEID of *CASE", "a case id must be a positive integer");
         c.id = std::stoi(w[0]);
         if (w.size() > 1) c.jobid = w[1];
         if (w.size() > 2)
-          throw InputError(line.pos, "JOBID of *CASE", "a job id is one word, got '" + t + "'");
+          throw InputError(line.pos(), "JOBID of *CASE", "a job id is one word, got '" + t + "'");
         for (const DeckCase& o : cases)
           if (o.id == c.id)
-            throw InputError(line.pos, "CASEID of *CASE",
-                             "case " + w[0] + " is defined twice (first at " + o.pos.file + ":" +
-                                 std::to_string(o.pos.line) + ")");
+            throw InputError(line.pos(), "CASEID of *CASE",
+                             "case " + w[0] + " is defined twice (first at " + o.pos.file.name() +
+                                 ":" + std::to_string(o.pos.line) + ")");
         first = false;
         continue;
       }
@@ -431,7 +466,7 @@ std::vector<DeckCase> read_cases(const std::string& path) {
         std::string u = x;
         for (char& ch : u) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
         if (!u.starts_with("MEMORY=") && !u.starts_with("MEMORY2=") && !u.starts_with("NCPU="))
-          throw InputError(line.pos, "COMMANDS of *CASE",
+          throw InputError(line.pos(), "COMMANDS of *CASE",
                            "command-line setting '" + x +
                                "' of a case is not supported (MEMORY= and NCPU= are read "
                                "without effect)");

@@ -2,6 +2,7 @@
 /// solver's to check (solver/setup.cpp), as each element type defines it.
 /// Every error points at the card that holds the offending value.
 #include "io/keyword/reader.hpp"
+#include "model/id_index.hpp"
 
 #include <fmt/format.h>
 
@@ -24,9 +25,7 @@ std::string of(std::string_view field, std::string_view keyword) {
 
 class Validator {
 public:
-  explicit Validator(const Model& m) : m_(m) {
-    for (std::size_t i = 0; i < m.nodes.size(); ++i) node_.emplace(m.nodes.id[i], i);
-  }
+  explicit Validator(const Model& m) : m_(m), node_(m.nodes.id) {}
 
   void run() {
     check_deck();
@@ -89,6 +88,17 @@ private:
       throw InputError(pos, field, context + "undefined node " + std::to_string(id));
   }
 
+  /// An element's nodes exist; `what` ("shell element") and `keyword` name it in the message.
+  template <std::size_t N>
+  void element_nodes_exist(const std::array<Id, N>& nodes, const SourceLine& pos,
+                           std::string_view what, Id eid, std::string_view keyword) const {
+    for (std::size_t i = 0; i < N; ++i)
+      if (!node_.contains(nodes[i]))
+        throw InputError(pos, "N" + std::to_string(i + 1) + " of " + std::string(keyword),
+                         std::string(what) + " " + std::to_string(eid) + ": undefined node " +
+                             std::to_string(nodes[i]));
+  }
+
   void node_set_exists(Id id, const SourcePos& pos, const std::string& field) const {
     if (!m_.node_sets.contains(id))
       throw InputError(pos, field, "undefined node set " + std::to_string(id));
@@ -106,9 +116,7 @@ private:
         throw InputError(s.pos[e], "PID of *ELEMENT_SOLID",
                          "element " + std::to_string(s.id[e]) + ": undefined part " +
                              std::to_string(s.part[e]));
-      for (int i = 0; i < 8; ++i)
-        node_exists(s.nodes[e][i], s.pos[e], "N" + std::to_string(i + 1) + " of *ELEMENT_SOLID",
-                    "element " + std::to_string(s.id[e]) + ": ");
+      element_nodes_exist(s.nodes[e], s.pos[e], "element", s.id[e], "*ELEMENT_SOLID");
       const auto p = m_.parts.find(s.part[e]);
       if (!m_.sections.contains(p->second.secid) && m_.shell_sections.contains(p->second.secid))
         throw InputError(s.pos[e], "PID of *ELEMENT_SOLID",
@@ -118,32 +126,29 @@ private:
     }
     const model::DiscreteElements& de = m_.discretes;
     for (std::size_t e = 0; e < de.size(); ++e) {
-      const std::string eid = "discrete element " + std::to_string(de.id[e]);
+      const auto eid = [&] { return "discrete element " + std::to_string(de.id[e]); };
       const auto p = m_.parts.find(de.part[e]);
       if (p == m_.parts.end())
         throw InputError(de.pos[e], "PID of *ELEMENT_DISCRETE",
-                         eid + ": undefined part " + std::to_string(de.part[e]));
-      for (int i = 0; i < 2; ++i)
-        node_exists(de.nodes[e][i], de.pos[e],
-                    "N" + std::to_string(i + 1) + " of *ELEMENT_DISCRETE", eid + ": ");
+                         eid() + ": undefined part " + std::to_string(de.part[e]));
+      element_nodes_exist(de.nodes[e], de.pos[e], "discrete element", de.id[e],
+                          "*ELEMENT_DISCRETE");
       if (!m_.discrete_sections.contains(p->second.secid))
         throw InputError(de.pos[e], "PID of *ELEMENT_DISCRETE",
-                         eid + " is in part " + std::to_string(de.part[e]) + ", whose section " +
+                         eid() + " is in part " + std::to_string(de.part[e]) + ", whose section " +
                              std::to_string(p->second.secid) + " is not a *SECTION_DISCRETE");
     }
     const model::ShellElements& sh = m_.shells;
     for (std::size_t e = 0; e < sh.size(); ++e) {
-      const std::string eid = "shell element " + std::to_string(sh.id[e]);
+      const auto eid = [&] { return "shell element " + std::to_string(sh.id[e]); };
       const auto p = m_.parts.find(sh.part[e]);
       if (p == m_.parts.end())
         throw InputError(sh.pos[e], "PID of *ELEMENT_SHELL",
-                         eid + ": undefined part " + std::to_string(sh.part[e]));
-      for (int i = 0; i < 4; ++i)
-        node_exists(sh.nodes[e][i], sh.pos[e], "N" + std::to_string(i + 1) + " of *ELEMENT_SHELL",
-                    eid + ": ");
+                         eid() + ": undefined part " + std::to_string(sh.part[e]));
+      element_nodes_exist(sh.nodes[e], sh.pos[e], "shell element", sh.id[e], "*ELEMENT_SHELL");
       if (m_.sections.contains(p->second.secid))
         throw InputError(sh.pos[e], "PID of *ELEMENT_SHELL",
-                         eid + " is in part " + std::to_string(sh.part[e]) + ", whose section " +
+                         eid() + " is in part " + std::to_string(sh.part[e]) + ", whose section " +
                              std::to_string(p->second.secid) + " is a *SECTION_SOLID");
       const auto& n = sh.nodes[e];
       const bool triangle = n[2] == n[3];
@@ -152,7 +157,7 @@ private:
                          "ESORT " + std::to_string(m_.control_shell.esort) +
                              " turns triangles into another formulation, which is not "
                              "supported; " +
-                             eid +
+                             eid() +
                              " is a triangle (use ESORT 0: degenerate "
                              "quadrilaterals)");
       // Three or more coincident corners leave no area; N1 = N2 etc. (one pair, not N3 = N4) is
@@ -162,14 +167,14 @@ private:
         for (int j = i + 1; j < 4; ++j) repeats += n[i] == n[j];
       if (repeats > 1 || (repeats == 1 && !triangle))
         throw InputError(sh.pos[e], "N1-N4 of *ELEMENT_SHELL",
-                         eid + " has coincident nodes: a quadrilateral needs 4 distinct nodes, a "
-                               "triangle 3 with N4 = N3");
+                         eid() + " has coincident nodes: a quadrilateral needs 4 distinct nodes, a "
+                                 "triangle 3 with N4 = N3");
       if (!sh.thickness.empty() && e < sh.thickness.size())
         for (int i = 0; i < 4; ++i)
           if (sh.thickness[e][i] < 0)
             throw InputError(
                 sh.pos[e], "THIC" + std::to_string(i + 1) + " of *ELEMENT_SHELL_THICKNESS",
-                eid + ": thickness must not be negative, got " + num(sh.thickness[e][i]));
+                eid() + ": thickness must not be negative, got " + num(sh.thickness[e][i]));
     }
   }
 
@@ -534,7 +539,8 @@ private:
       if (const auto [it, inserted] = seen.emplace(p.eid, &p.pos); !inserted)
         throw InputError(p.pos, "EID of *ELEMENT_MASS",
                          "mass element " + std::to_string(p.eid) + " defined twice (first at " +
-                             it->second->file + ":" + std::to_string(it->second->line) + ")");
+                             it->second->file.name() + ":" + std::to_string(it->second->line) +
+                             ")");
     }
   }
 
@@ -683,7 +689,7 @@ private:
   }
 
   const Model& m_;
-  std::unordered_map<Id, std::size_t> node_;
+  model::IdIndex node_;
   mutable std::unordered_map<Id, std::size_t> part_elements_; ///< filled on first use
 };
 

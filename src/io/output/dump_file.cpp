@@ -36,9 +36,9 @@ static_assert(sizeof(Header) == 64);
 /// The checksum the file ends with: of the header and both sections.
 std::uint64_t checksum(const Header& h, const std::vector<char>& state,
                        const std::vector<char>& outputs) {
-  std::uint64_t sum = fnv1a(&h, sizeof h);
-  sum = fnv1a(state.data(), state.size(), sum);
-  return fnv1a(outputs.data(), outputs.size(), sum);
+  std::uint64_t sum = hash64(&h, sizeof h);
+  sum = hash64(state.data(), state.size(), sum);
+  return hash64(outputs.data(), outputs.size(), sum);
 }
 
 [[noreturn]] void fail(const fs::path& path, const char* action, int err) {

@@ -448,7 +448,7 @@ TEST(DeckErrors, UnsupportedKeywordIgnoredWhenAsked) {
   options.ignore_unsupported = true;
   const model::Model m = read_deck_string(deck, "errors.k", options);
   ASSERT_EQ(m.unsupported.size(), 1u);
-  EXPECT_EQ(m.unsupported[0].file, "errors.k");
+  EXPECT_EQ(m.unsupported[0].file.name(), "errors.k");
   EXPECT_EQ(m.unsupported[0].line, 22);
   EXPECT_EQ(m.unsupported[0].card, "*CONTACT_AUTOMATIC_GENERAL");
 }

@@ -59,8 +59,9 @@ TEST(Widths, WidenPerFormat) {
 
 constexpr FieldDef layout[] = {{"A"}, {"B"}, {"C"}, {"D"}};
 
-Line line(std::string text) {
-  return Line{SourcePos{"t.k", 3, std::move(text)}};
+/// A card on line 3 of a deck "t.k"; `text` is a literal, which outlives the line.
+Line line(std::string_view text) {
+  return Line{text, SourceLine{SourceFile::in_memory("t.k", nullptr), 3}};
 }
 
 TEST(CardFields, FixedWidth) {

@@ -141,7 +141,7 @@ TEST(ReadDeck, BarDeckContents) {
 TEST(ReadDeck, SourcePositionsPointAtCards) {
   const std::string file = data_dir + "/bar_fixed.k";
   const model::Model m = read_deck(file);
-  EXPECT_EQ(m.materials.at(1).pos.file, file);
+  EXPECT_EQ(m.materials.at(1).pos.file.name(), file);
   EXPECT_EQ(m.materials.at(1).pos.line, 27);
   EXPECT_EQ(m.materials.at(1).pos.card.substr(0, 10), "         1");
   EXPECT_EQ(m.parts.at(2).pos.line, 22);
@@ -191,9 +191,9 @@ TEST(ReadDeck, IncludeFilesRelativeToIncludingFile) {
   EXPECT_EQ(m.solids.size(), 1u);
   EXPECT_EQ(m.materials.at(1).title, "from props.k");
   // Positions name the included file and its own line numbers.
-  EXPECT_EQ(std::filesystem::path(m.nodes.pos[0].file).filename(), "mesh.k");
+  EXPECT_EQ(std::filesystem::path(m.nodes.pos[0].file.name()).filename(), "mesh.k");
   EXPECT_EQ(m.nodes.pos[0].line, 4);
-  EXPECT_EQ(std::filesystem::path(m.materials.at(1).pos.file).filename(), "props.k");
+  EXPECT_EQ(std::filesystem::path(m.materials.at(1).pos.file.name()).filename(), "props.k");
   // *END in an include ends that file only: the main deck's *CONTROL_TERMINATION after the
   // *INCLUDE is still read.
   EXPECT_DOUBLE_EQ(m.termination.endtim, 0.5);
@@ -416,7 +416,7 @@ TEST(ReadDeck, IgnoreUnsupportedRecordsKeywords) {
   opt.ignore_unsupported = true;
   const model::Model m = read_deck_string(cube_deck("", extra), "ignore.k", opt);
   ASSERT_EQ(m.unsupported.size(), 2u);
-  EXPECT_EQ(m.unsupported[0].file, "ignore.k");
+  EXPECT_EQ(m.unsupported[0].file.name(), "ignore.k");
   EXPECT_EQ(m.unsupported[0].line, 22);
   EXPECT_EQ(m.unsupported[0].card, "*CONTACT_AUTOMATIC_GENERAL");
   EXPECT_EQ(m.unsupported[1].line, 24);

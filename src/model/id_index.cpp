@@ -1,0 +1,53 @@
+#include "model/id_index.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+namespace crumple::model {
+
+IdIndex::IdIndex(std::span<const Id> ids) {
+  if (ids.size() >= std::size_t{1} << 32)
+    throw std::length_error("more than 2^32 entities of one kind");
+  if (std::is_sorted(ids.begin(), ids.end())) { // as decks mostly number them
+    sorted_.assign(ids.begin(), ids.end());
+    where_.resize(ids.size());
+    std::iota(where_.begin(), where_.end(), std::uint32_t{0});
+    return;
+  }
+  std::vector<std::pair<Id, std::uint32_t>> pairs(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) pairs[k] = {ids[k], static_cast<std::uint32_t>(k)};
+  std::sort(pairs.begin(), pairs.end()); // by id, then deck order
+  sorted_.resize(ids.size());
+  where_.resize(ids.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    sorted_[k] = pairs[k].first;
+    where_[k] = pairs[k].second;
+  }
+}
+
+std::size_t IdIndex::find(Id id) const {
+  if (sorted_.empty()) return npos;
+  // Ids without gaps (1..n, or from an offset): the guess is the place.
+  const Id guess = id - sorted_.front();
+  if (guess >= 0 && guess < static_cast<Id>(sorted_.size()) &&
+      sorted_[static_cast<std::size_t>(guess)] == id)
+    return where_[static_cast<std::size_t>(guess)];
+  const auto it = std::lower_bound(sorted_.begin(), sorted_.end(), id);
+  if (it == sorted_.end() || *it != id) return npos;
+  return where_[static_cast<std::size_t>(it - sorted_.begin())];
+}
+
+std::optional<std::pair<std::size_t, std::size_t>> IdIndex::first_repeat() const {
+  std::optional<std::pair<std::size_t, std::size_t>> best;
+  for (std::size_t k = 1; k < sorted_.size(); ++k)
+    if (sorted_[k] == sorted_[k - 1] && (!best || where_[k] < best->second)) {
+      // The run of this id starts at its first definition (pairs sort by deck order).
+      std::size_t first = k - 1;
+      while (first > 0 && sorted_[first - 1] == sorted_[k]) --first;
+      best = std::pair<std::size_t, std::size_t>{where_[first], where_[k]};
+    }
+  return best;
+}
+
+} // namespace crumple::model
