@@ -54,16 +54,21 @@ solver::RunOptions run_options(const Options& o) {
   return r;
 }
 
-int do_check(const Options& o) {
-  model::Model m = read(o);
+/// The solver of the model `m`, whose mesh it then drops: the solver has its own copy, and what
+/// reports and output take of the model is the rest. Dropping the model's mesh (most of it)
+/// before the solver's state is made keeps a large deck's memory small.
+solver::Solver make_solver(model::Model& m, const Options& o) {
   solver::Setup problem = solver::build_setup(m);
-  // The solver has the mesh now; the summary reads the rest of the model. Dropping the model's
-  // mesh (most of it) before the solver's state is made keeps a large deck's check small.
   m.nodes = {};
   m.solids = {};
   m.shells = {};
   m.discretes = {};
-  solver::Solver s(std::move(problem), run_options(o));
+  return solver::Solver(std::move(problem), run_options(o));
+}
+
+int do_check(const Options& o) {
+  model::Model m = read(o);
+  solver::Solver s = make_solver(m, o);
   if (g_interrupt.load()) {
     fmt::print(stderr, "interrupted\n");
     return kInterrupted;
@@ -111,7 +116,7 @@ int do_run(const Options& o) {
                                    o.outdir, here.string()));
     outdir = here;
   }
-  solver::Solver s(m, run_options(o));
+  solver::Solver s = make_solver(m, o);
   if (dump) {
     try {
       s.restore(solver::deserialize(dump->state, s.state_ids()));

@@ -54,6 +54,10 @@ PY
 pid=$!
 : > "$work/rss.log"
 while kill -0 "$pid" 2>/dev/null; do
+  # While it cycles: what the end of the run takes (the last frame, results.e compressed, which
+  # a loaded machine stretches into several samples) is not growth.
+  last=$(tail -n 1 "$work/out/glstat.partial.csv" 2>/dev/null | cut -d, -f2)
+  [ "$last" = "$cycles" ] || [ -e "$work/out/glstat.csv" ] && break
   awk '/^VmRSS/ { print $2 }' "/proc/$pid/status" 2>/dev/null >> "$work/rss.log"
   sleep 0.2
 done
@@ -66,8 +70,8 @@ awk -F, -v cycles="$cycles" '
     if (last != cycles) { print "the run did not reach its cycles"; exit 1 }
     if (lo < 0.99 || hi > 1.01) { print "energy ratio beyond 1 % of 1"; exit 1 }
   }' "$work/out/glstat.csv" || exit 1
-# The resident set, sampled every 0.2 s: its largest value in the last four fifths of the run
-# against the one at a fifth.
+# The resident set, sampled every 0.2 s while the run cycles: its largest value in the last
+# four fifths against the one at a fifth.
 [ "$check_memory" = memory ] || { echo "memory not checked ($check_memory)"; exit 0; }
 awk '{ v[NR] = $1 } END {
     if (NR < 5) { print "too few memory samples (the run was too fast to watch)"; exit 0 }
