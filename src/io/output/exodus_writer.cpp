@@ -4,6 +4,7 @@
 
 #include <exodusII.h>
 #include <fmt/format.h>
+#include <netcdf.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,11 @@
 namespace crumple::io {
 
 namespace {
+
+/// HDF5's chunk cache per variable of a NetCDF-4 file (NetCDF's default is 16 MB). Without one
+/// (0) the small variables written a value per frame cost a rewrite of their chunk each time:
+/// a run of 125,000 hex8 took 25 % longer.
+constexpr std::size_t kChunkCacheBytes = std::size_t{1} << 20;
 
 /// Ids must be positive; the file stores them in 32 bits when they fit, else in 64 bits.
 void check_ids(std::span<const std::int64_t> values, const char* what, const std::string& path) {
@@ -78,6 +84,15 @@ ExodusWriter::ExodusWriter(const std::string& path, const ExodusMesh& mesh,
   int mode = format.compression > 0 || ids64_ ? EX_CLOBBER | EX_NETCDF4 | EX_NOCLASSIC
                                               : EX_CLOBBER | EX_LARGE_MODEL;
   if (ids64_) mode |= EX_ALL_INT64_DB | EX_MAPS_INT64_API | EX_IDS_INT64_API;
+  if (mode & EX_NETCDF4) {
+    // Every frame of a variable is written once: HDF5's chunk cache, at NetCDF's default of
+    // 16 MB per variable, fills with frames already written and only takes memory (250 MB at
+    // the end of a run of 125,000 hex8, when results.e is compressed). Chunks larger than the
+    // cache are written directly.
+    if (const int rc = nc_set_chunk_cache(kChunkCacheBytes, 1009, 1.0f); rc != NC_NOERR)
+      throw RunError(
+          fmt::format("Exodus file {}: cannot set the chunk cache: {}", path_, nc_strerror(rc)));
+  }
   exoid_ = ex_create(path_.c_str(), mode, &comp_ws, &io_ws);
   if (exoid_ < 0) {
     exoid_ = -1;
