@@ -6,7 +6,7 @@ packages=(
   libexodusii-dev libnetcdf-dev libhdf5-dev
   libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-meshio python3-netcdf4 python3-numpy
+  python3 python3-meshio python3-netcdf4 python3-numpy python3-matplotlib
   clang libclang-rt-14-dev
 )
 missing=()

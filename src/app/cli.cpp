@@ -1,6 +1,7 @@
 #include "app/cli.hpp"
 
 #include "app/dumps.hpp"
+#include "app/plot.hpp"
 #include "app/recorder.hpp"
 #include "app/report.hpp"
 #include "io/keyword/reader.hpp"
@@ -32,6 +33,7 @@ struct Options {
   bool exodus_double = false;
   std::string restart;      ///< --restart: the dump to continue from
   std::string restart_deck; ///< --restart-deck: changes at the restart (end time, intervals)
+  std::string title;        ///< plot --title
 };
 
 model::Model read(const Options& o) {
@@ -265,6 +267,10 @@ int main(int argc, char** argv) {
                   "Warn about unsupported keywords instead of stopping");
   check->add_option("--case", o.case_id,
                     "For a deck with *CASE: check only the case of this CASEID (default: each)");
+  auto* plot = app.add_subcommand(
+      "plot", "PNG plots of a run's histories (energies, forces, history nodes) beside them");
+  plot->add_option("outdir", o.outdir, "Output folder of a run")->required();
+  plot->add_option("--title", o.title, "Title over the plots (default: the folder's name)");
   // LS-DYNA's command line: i=DECK and r=DUMP.
   std::vector<std::string> args(argv, argv + argc);
   for (std::size_t k = 1; k < args.size(); ++k) {
@@ -289,6 +295,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
+    if (plot->parsed()) return plot_histories(o.outdir, o.title);
     if (run->parsed()) return each_case(o, do_run);
     return each_case(o, do_check);
   } catch (const InputError& e) {

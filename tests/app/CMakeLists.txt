@@ -26,6 +26,14 @@ set_tests_properties(app.results_open_in_meshio PROPERTIES FIXTURES_REQUIRED app
 add_test(NAME app.histories_written
          COMMAND sh -c "head -1 ${out}/glstat.csv | grep -qx 'time,cycle,dt,kinetic,internal,hourglass,contact,rigidwall,external_work,total,energy_ratio,contact_stored,friction,damping,released,contact_work,system_damping' && head -1 ${out}/rwforc.csv | grep -qx 'time,wall,fx,fy,fz' && head -1 ${out}/nodout.csv | grep -qx 'time,node,x,y,z,vx,vy,vz' && ! ls ${out} | grep -q partial")
 set_tests_properties(app.histories_written PROPERTIES FIXTURES_REQUIRED app_run)
+# crumple plot: a PNG for each history the run wrote (energies, wall forces, history nodes);
+# a folder that holds no run is bad input.
+add_test(NAME app.plot_histories
+         COMMAND sh -c "$<TARGET_FILE:crumple> plot ${out} --title 'bar on wall' && for f in glstat rwforc nodout; do test $(head -c 8 ${out}/$f.png | od -An -tx1 | tr -d ' \\n') = 89504e470d0a1a0a || exit 1; test $(wc -c < ${out}/$f.png) -gt 20000 || exit 1; done")
+set_tests_properties(app.plot_histories PROPERTIES FIXTURES_REQUIRED app_run)
+add_test(NAME app.plot_without_a_run_exits_2
+         COMMAND ${expect} 2 "holds no glstat.csv" $<TARGET_FILE:crumple> plot
+                 ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME app.bad_input_exits_2
          COMMAND ${expect} 2 "bad_density.k:.*RO" $<TARGET_FILE:crumple> check
                  ${CMAKE_CURRENT_SOURCE_DIR}/bad_density.k)

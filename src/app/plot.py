@@ -1,0 +1,155 @@
+# `crumple plot OUTDIR`: PNG plots of a run's histories, written beside them.
+#   glstat.png  the energies (kinetic, internal, hourglass, contact, rigid wall, external work,
+#               total) and the energy ratio against time
+#   rwforc.png  rigid-wall forces (x, y, z and the resultant), one panel per wall
+#   rcforc.png  contact forces, one panel per interface
+#   sleout.png  contact energies (stored, friction, damping, released) per interface
+#   nodout.png  displacements and velocities of the history nodes
+# Quantities are in the deck's consistent units (time, energy, force as the deck has them).
+# Run by the crumple binary, which holds this text: python3 - OUTDIR [TITLE]
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    """The columns of a history CSV file (header row, then numbers), or None if it is absent.
+    A run that did not complete left NAME.partial.csv: read that one then."""
+    if not os.path.exists(path):
+        path = path[: -len(".csv")] + ".partial.csv"
+    if not os.path.exists(path):
+        return None
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if len(rows) < 2:
+        return None
+    names = rows[0]
+    cols = {n: [] for n in names}
+    for r in rows[1:]:
+        if len(r) != len(names):
+            continue  # a row being written when the run was stopped
+        for n, v in zip(names, r):
+            cols[n].append(float(v))
+    return cols
+
+
+def by_key(cols, key):
+    """Rows grouped by an id column (wall, interface, node): {id: {column: values}}."""
+    groups = {}
+    for k in range(len(cols[key])):
+        g = groups.setdefault(int(cols[key][k]), {n: [] for n in cols})
+        for n in cols:
+            g[n].append(cols[n][k])
+    return groups
+
+
+def finish(fig, out, title):
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    print(out)
+
+
+def energies(outdir, title):
+    g = read(os.path.join(outdir, "glstat.csv"))
+    if g is None:
+        return
+    fig, (a, b) = plt.subplots(2, 1, figsize=(8, 7), sharex=True,
+                               gridspec_kw={"height_ratios": [3, 1]})
+    for name in ["kinetic", "internal", "hourglass", "contact", "rigidwall", "external_work",
+                 "total"]:
+        if name in g and any(v != 0 for v in g[name]):
+            a.plot(g["time"], g[name], label=name.replace("_", " "),
+                   linewidth=2.0 if name == "total" else 1.2)
+    a.set_ylabel("energy")
+    a.grid(True, alpha=0.3)
+    a.legend(loc="best", fontsize=8)
+    b.plot(g["time"], g["energy_ratio"], color="black", linewidth=1.2)
+    b.axhline(1.0, color="grey", linewidth=0.8, linestyle="--")
+    b.set_ylabel("energy ratio")
+    b.set_xlabel("time")
+    b.grid(True, alpha=0.3)
+    finish(fig, os.path.join(outdir, "glstat.png"), title + ": energy balance")
+
+
+def forces(outdir, title, name, key, what):
+    cols = read(os.path.join(outdir, name + ".csv"))
+    if cols is None:
+        return
+    groups = by_key(cols, key)
+    fig, axes = plt.subplots(len(groups), 1, figsize=(8, 3.2 * len(groups) + 0.8), sharex=True,
+                             squeeze=False)
+    for ax, (gid, g) in zip(axes[:, 0], sorted(groups.items())):
+        for c in ["fx", "fy", "fz"]:
+            ax.plot(g["time"], g[c], label=c, linewidth=1.0)
+        ax.plot(g["time"], [math.sqrt(x * x + y * y + z * z)
+                            for x, y, z in zip(g["fx"], g["fy"], g["fz"])],
+                label="resultant", color="black", linewidth=1.2, linestyle="--")
+        ax.set_ylabel("force")
+        ax.set_title(f"{what} {gid}", fontsize=10)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize=8)
+    axes[-1, 0].set_xlabel("time")
+    finish(fig, os.path.join(outdir, name + ".png"), title + ": " + what + " forces")
+
+
+def contact_energies(outdir, title):
+    cols = read(os.path.join(outdir, "sleout.csv"))
+    if cols is None:
+        return
+    groups = by_key(cols, "interface")
+    fig, axes = plt.subplots(len(groups), 1, figsize=(8, 3.2 * len(groups) + 0.8), sharex=True,
+                             squeeze=False)
+    for ax, (gid, g) in zip(axes[:, 0], sorted(groups.items())):
+        for c in ["stored", "friction", "damping", "released"]:
+            ax.plot(g["time"], g[c], label=c, linewidth=1.2)
+        ax.set_ylabel("energy")
+        ax.set_title(f"interface {gid}", fontsize=10)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize=8)
+    axes[-1, 0].set_xlabel("time")
+    finish(fig, os.path.join(outdir, "sleout.png"), title + ": contact energies")
+
+
+def nodes(outdir, title):
+    cols = read(os.path.join(outdir, "nodout.csv"))
+    if cols is None:
+        return
+    groups = by_key(cols, "node")
+    fig, (a, b) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+    for nid, g in sorted(groups.items()):
+        for c in ["x", "y", "z"]:
+            u = [v - g[c][0] for v in g[c]]
+            if any(v != 0 for v in u):
+                a.plot(g["time"], u, label=f"node {nid} u{c}", linewidth=1.0)
+        for c in ["vx", "vy", "vz"]:
+            if any(v != 0 for v in g[c]):
+                b.plot(g["time"], g[c], label=f"node {nid} {c}", linewidth=1.0)
+    a.set_ylabel("displacement")
+    b.set_ylabel("velocity")
+    b.set_xlabel("time")
+    for ax in (a, b):
+        ax.grid(True, alpha=0.3)
+        if ax.lines:
+            ax.legend(loc="best", fontsize=7)
+    finish(fig, os.path.join(outdir, "nodout.png"), title + ": history nodes")
+
+
+def main(argv):
+    outdir = argv[1]
+    title = argv[2] if len(argv) > 2 else os.path.basename(os.path.abspath(outdir))
+    energies(outdir, title)
+    forces(outdir, title, "rwforc", "wall", "rigid wall")
+    forces(outdir, title, "rcforc", "interface", "contact")
+    contact_energies(outdir, title)
+    nodes(outdir, title)
+
+
+main(sys.argv)
