@@ -297,9 +297,13 @@ void ExodusWriter::copy_steps(const std::string& from, int steps, std::span<cons
     throw fail("its mesh or variables are not those of this run");
   std::vector<double> global(global_vars_.size());
   std::vector<std::vector<double>> nodal(nodal_vars_.size(), std::vector<double>(num_nodes_));
+  // Buffers for the variables each block stores only (a solid block has none of the shells').
   std::vector<std::vector<std::vector<double>>> element(block_ids_.size());
-  for (std::size_t b = 0; b < block_ids_.size(); ++b)
-    element[b].assign(element_vars_.size(), std::vector<double>(block_sizes_[b]));
+  for (std::size_t b = 0; b < block_ids_.size(); ++b) {
+    element[b].resize(element_vars_.size());
+    for (std::size_t k = 0; k < element_vars_.size(); ++k)
+      if (has_var(b, k)) element[b][k].resize(block_sizes_[b]);
+  }
   for (int s = 1; s <= steps; ++s) {
     double time = 0.0;
     bool ok = ex_get_time(id, s, &time) >= 0;
