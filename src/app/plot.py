@@ -79,7 +79,9 @@ def energies(outdir, title):
     finish(fig, os.path.join(outdir, "glstat.png"), title + ": energy balance")
 
 
-def forces(outdir, title, name, key, what):
+def panels(outdir, title, name, key, what, columns, ylabel, heading, resultant=False):
+    """NAME.png: one panel per id of column `key` (a wall, an interface), its `columns` against
+    time (and the resultant of fx, fy, fz)."""
     cols = read(os.path.join(outdir, name + ".csv"))
     if cols is None:
         return
@@ -87,35 +89,18 @@ def forces(outdir, title, name, key, what):
     fig, axes = plt.subplots(len(groups), 1, figsize=(8, 3.2 * len(groups) + 0.8), sharex=True,
                              squeeze=False)
     for ax, (gid, g) in zip(axes[:, 0], sorted(groups.items())):
-        for c in ["fx", "fy", "fz"]:
+        for c in columns:
             ax.plot(g["time"], g[c], label=c, linewidth=1.0)
-        ax.plot(g["time"], [math.sqrt(x * x + y * y + z * z)
-                            for x, y, z in zip(g["fx"], g["fy"], g["fz"])],
-                label="resultant", color="black", linewidth=1.2, linestyle="--")
-        ax.set_ylabel("force")
+        if resultant:
+            ax.plot(g["time"], [math.sqrt(x * x + y * y + z * z)
+                                for x, y, z in zip(g["fx"], g["fy"], g["fz"])],
+                    label="resultant", color="black", linewidth=1.2, linestyle="--")
+        ax.set_ylabel(ylabel)
         ax.set_title(f"{what} {gid}", fontsize=10)
         ax.grid(True, alpha=0.3)
         ax.legend(loc="best", fontsize=8)
     axes[-1, 0].set_xlabel("time")
-    finish(fig, os.path.join(outdir, name + ".png"), title + ": " + what + " forces")
-
-
-def contact_energies(outdir, title):
-    cols = read(os.path.join(outdir, "sleout.csv"))
-    if cols is None:
-        return
-    groups = by_key(cols, "interface")
-    fig, axes = plt.subplots(len(groups), 1, figsize=(8, 3.2 * len(groups) + 0.8), sharex=True,
-                             squeeze=False)
-    for ax, (gid, g) in zip(axes[:, 0], sorted(groups.items())):
-        for c in ["stored", "friction", "damping", "released"]:
-            ax.plot(g["time"], g[c], label=c, linewidth=1.2)
-        ax.set_ylabel("energy")
-        ax.set_title(f"interface {gid}", fontsize=10)
-        ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize=8)
-    axes[-1, 0].set_xlabel("time")
-    finish(fig, os.path.join(outdir, "sleout.png"), title + ": contact energies")
+    finish(fig, os.path.join(outdir, name + ".png"), title + ": " + heading)
 
 
 def nodes(outdir, title):
@@ -146,9 +131,13 @@ def main(argv):
     outdir = argv[1]
     title = argv[2] if len(argv) > 2 else os.path.basename(os.path.abspath(outdir))
     energies(outdir, title)
-    forces(outdir, title, "rwforc", "wall", "rigid wall")
-    forces(outdir, title, "rcforc", "interface", "contact")
-    contact_energies(outdir, title)
+    forces = ["fx", "fy", "fz"]
+    panels(outdir, title, "rwforc", "wall", "rigid wall", forces, "force", "rigid wall forces",
+           resultant=True)
+    panels(outdir, title, "rcforc", "interface", "contact", forces, "force", "contact forces",
+           resultant=True)
+    panels(outdir, title, "sleout", "interface", "interface",
+           ["stored", "friction", "damping", "released"], "energy", "contact energies")
     nodes(outdir, title)
 
 

@@ -343,7 +343,8 @@ void print_no_effect(std::FILE* out, const model::Model& model) {
              "Read, no effect ({} keywords: output Crumple does not write, settings it does "
              "not need):\n",
              model.no_effect.size());
-  for (const auto& p : model.no_effect) fmt::print(out, "  {}:{}: {}\n", p.file.name(), p.line, p.card);
+  for (const auto& p : model.no_effect)
+    fmt::print(out, "  {}:{}: {}\n", p.file.name(), p.line, p.card);
 }
 
 void print_run_warnings(std::FILE* out, const solver::Solver& s) {

@@ -88,8 +88,7 @@ std::string SourceFile::line_text(int line) const {
     if (start >= text->size()) return {};
     out = text->substr(start, text->find('\n', start) - start);
   }
-  while (!out.empty() && (out.back() == '\r' || out.back() == ' ')) out.pop_back();
-  return out;
+  return std::string(card_text(out));
 }
 
 SourcePos::SourcePos(const SourceLine& where)

@@ -31,6 +31,13 @@ private:
   std::uint32_t index_ = 0; ///< into the process's table of names; 0 is "no file"
 };
 
+/// A deck line as positions hold it: without its trailing blanks and carriage return (the
+/// splitter cuts cards so, and a card read back for a message is cut the same way).
+inline std::string_view card_text(std::string_view line) {
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
+  return line;
+}
+
 /// The position of a line: what the model keeps for each node and element.
 struct SourceLine {
   SourceFile file;

@@ -26,16 +26,19 @@ IdIndex::IdIndex(std::span<const Id> ids) {
   }
 }
 
+std::ptrdiff_t find_sorted(std::span<const Id> sorted, Id id) {
+  if (sorted.empty()) return -1;
+  const Id guess = id - sorted.front();
+  if (guess >= 0 && guess < static_cast<Id>(sorted.size()) &&
+      sorted[static_cast<std::size_t>(guess)] == id)
+    return static_cast<std::ptrdiff_t>(guess);
+  const auto it = std::lower_bound(sorted.begin(), sorted.end(), id);
+  return it != sorted.end() && *it == id ? it - sorted.begin() : -1;
+}
+
 std::size_t IdIndex::find(Id id) const {
-  if (sorted_.empty()) return npos;
-  // Ids without gaps (1..n, or from an offset): the guess is the place.
-  const Id guess = id - sorted_.front();
-  if (guess >= 0 && guess < static_cast<Id>(sorted_.size()) &&
-      sorted_[static_cast<std::size_t>(guess)] == id)
-    return where_[static_cast<std::size_t>(guess)];
-  const auto it = std::lower_bound(sorted_.begin(), sorted_.end(), id);
-  if (it == sorted_.end() || *it != id) return npos;
-  return where_[static_cast<std::size_t>(it - sorted_.begin())];
+  const std::ptrdiff_t k = find_sorted(sorted_, id);
+  return k < 0 ? npos : where_[static_cast<std::size_t>(k)];
 }
 
 std::optional<std::pair<std::size_t, std::size_t>> IdIndex::first_repeat() const {

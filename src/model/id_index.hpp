@@ -13,6 +13,11 @@
 
 namespace crumple::model {
 
+/// The position of `id` in the ascending ids `sorted` (the first of equal ones' run need not
+/// be the one found), or -1. Ids without gaps (1..n, or from an offset), as decks mostly number
+/// them, are found at once at the place they would have; others by binary search.
+std::ptrdiff_t find_sorted(std::span<const Id> sorted, Id id);
+
 class IdIndex {
 public:
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);

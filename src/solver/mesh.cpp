@@ -1,26 +1,17 @@
 #include "solver/mesh.hpp"
 
-#include <algorithm>
-
 #include "core/error.hpp"
 #include "element/hex8.hpp"
 #include "element/shell_forces.hpp"
 #include "element/tet4.hpp"
+#include "model/id_index.hpp"
 
 #include <limits>
 
 namespace crumple::solver {
 
 Index Mesh::find_node(model::Id id) const {
-  // Ids are most often numbered 1..n or from some offset without gaps: try the index that
-  // would have, then search.
-  if (node_id.empty()) return -1;
-  const model::Id guess = id - node_id.front();
-  if (guess >= 0 && guess < static_cast<model::Id>(node_id.size()) &&
-      node_id[static_cast<std::size_t>(guess)] == id)
-    return static_cast<Index>(guess);
-  const auto it = std::lower_bound(node_id.begin(), node_id.end(), id);
-  return it != node_id.end() && *it == id ? static_cast<Index>(it - node_id.begin()) : -1;
+  return static_cast<Index>(model::find_sorted(node_id, id));
 }
 
 double reference_volume(const Mesh& mesh, const ElementBlock& b, std::size_t e) {

@@ -115,9 +115,7 @@ public:
     if (start_ >= text_.size()) return false;
     std::size_t end = text_.find('\n', start_);
     if (end == std::string_view::npos) end = text_.size();
-    std::size_t e = end;
-    while (e > start_ && (text_[e - 1] == '\r' || text_[e - 1] == ' ')) --e;
-    line = text_.substr(start_, e - start_);
+    line = card_text(text_.substr(start_, end - start_));
     start_ = end + 1;
     ++number_;
     return true;
