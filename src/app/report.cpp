@@ -233,16 +233,18 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
                  w.initially_behind, w.worst_node, w.worst_depth);
     fmt::print(out, "\n");
   }
-  std::size_t welds = 0, welded = 0;
+  std::size_t welds = 0, welded = 0, can_fail = 0;
   for (const auto& b : s.rigid_bodies())
     if (b.body.weld) {
       ++welds;
       welded += b.node_count();
+      can_fail += b.body.failure.any();
     }
   if (welds > 0)
-    fmt::print(
-        out, "Spot welds              {} rigid links of {} nodes (welds sharing a node are one)\n",
-        welds, welded);
+    fmt::print(out,
+               "Spot welds              {} rigid links of {} nodes (welds sharing a node are one)"
+               "{}\n",
+               welds, welded, can_fail > 0 ? fmt::format(", {} of them can fail", can_fail) : "");
   for (const auto& b : s.rigid_bodies())
     if (!b.body.weld)
       fmt::print(out,
@@ -400,6 +402,21 @@ void print_run_summary(std::FILE* out, const solver::Solver& s, solver::Terminat
              e.ratio());
   if (const std::size_t failed = s.failed_elements(); failed > 0)
     fmt::print(out, "failed elements {} of {} (deleted)\n", failed, s.mesh().num_elements);
+  {
+    std::size_t welds = 0, failed = 0;
+    double first = 0.0;
+    for (const auto& b : s.rigid_bodies())
+      if (b.body.weld && b.body.failure.any()) {
+        ++welds;
+        if (b.failed_at() >= 0.0) {
+          first = failed == 0 ? b.failed_at() : std::min(first, b.failed_at());
+          ++failed;
+        }
+      }
+    if (failed > 0)
+      fmt::print(out, "failed spot welds {} of {} that can fail (the first at t = {:.6g})\n",
+                 failed, welds, first);
+  }
   print_run_warnings(out, s);
   const std::int64_t cycles = st.cycle - start_cycle;
   if (start_cycle > 0)

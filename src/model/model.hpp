@@ -328,10 +328,15 @@ struct NodalRigidBody {
 };
 
 /// *CONSTRAINED_SPOTWELD (two nodes) and *CONSTRAINED_GENERALIZED_WELD_SPOT (a node set): the
-/// nodes move as one rigid body (welds sharing a node make one); failure is not supported.
+/// nodes move as one rigid body (welds sharing a node make one) until the weld fails.
 struct Weld {
   std::vector<Id> nodes; ///< *CONSTRAINED_SPOTWELD N1 N2
   Id nsid = 0;           ///< *CONSTRAINED_GENERALIZED_WELD_SPOT NSID
+  /// Failure: SN, SS the normal (tensile) and shear forces at failure (0: the term is not
+  /// considered), N, M their exponents; TF the failure time; EP the nodal effective plastic
+  /// strain at failure (>= 1e20: none).
+  double sn = 0, ss = 0, n = 0, m = 0, tf = 1e20, ep = 1e20;
+  bool can_fail() const { return sn > 0 || ss > 0 || tf < 1e20 || ep < 1e20; }
   std::string keyword;
   SourcePos pos;
 };

@@ -94,6 +94,7 @@ Solver::Solver(Setup problem, RunOptions options)
     }
     state_.rigid_bodies.push_back(bs);
   }
+  setup_weld_failure();
   setup_ties();
   set_joint_masses();
   penalty_ties_ = std::any_of(setup_.ties.begin(), setup_.ties.end(), [](const TieSetup& t) {
@@ -200,6 +201,7 @@ void Solver::restore(State s) {
   if (!ok) throw std::invalid_argument("Solver::restore: the state is not one of this problem");
   state_ = std::move(s);
   mid_step_ = false;
+  mark_rigid_nodes();
   set_erode_steps();
   set_joint_stiffness();
 }
@@ -308,6 +310,8 @@ void Solver::step() {
   time_phase(kNodal, [&] { advance_nodes(); });
   // f^{n+1} at x^{n+1}: internal and hourglass, contact, external loads
   compute_forces();
+  // Spot welds that fail at these forces let their nodes go.
+  check_welds();
   // a^{n+1} = M^-1 f^{n+1};  v^{n+1} = v^{n+1/2} + (dt^{n+1/2}/2) a^{n+1}   (with velocity BCs)
   time_phase(kNodal, [&] { synchronize_velocities(); });
   check_finite();
@@ -478,9 +482,10 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
   for (const DofMotion& bc : setup_.motions)
     if (!tied_slave_[bc.node]) apply(bc);
   for (std::size_t b = 0; b < rigid_.size(); ++b)
-    work += rigid_[b].kick(state_.rigid_bodies[b], n, h, t_target, state_.time,
-                           to_full_step ? state_.dt_prev : state_.dt, to_full_step, damp,
-                           d_t > 0.0 ? &state_.energy.damping : nullptr);
+    if (!state_.rigid_bodies[b].failed())
+      work += rigid_[b].kick(state_.rigid_bodies[b], n, h, t_target, state_.time,
+                             to_full_step ? state_.dt_prev : state_.dt, to_full_step, damp,
+                             d_t > 0.0 ? &state_.energy.damping : nullptr);
   move_tied_slaves();
   for (const DofMotion& bc : setup_.motions)
     if (tied_slave_[bc.node]) apply(bc);
@@ -527,7 +532,8 @@ void Solver::advance_nodes() {
     n.y[i] += dt * n.vy[i];
     n.z[i] += dt * n.vz[i];
   }
-  for (std::size_t b = 0; b < rigid_.size(); ++b) rigid_[b].drift(state_.rigid_bodies[b], n, dt);
+  for (std::size_t b = 0; b < rigid_.size(); ++b)
+    if (!state_.rigid_bodies[b].failed()) rigid_[b].drift(state_.rigid_bodies[b], n, dt);
   if (moment_loads_) w_ext += external_moment_power(n);
   en.external_work += 0.5 * dt * w_ext;
   en.contact_work -= 0.5 * dt * w_con;

@@ -133,6 +133,8 @@ public:
     const Vec3& v() const { return st.v; }
     const Vec3& omega() const { return st.omega; }
     const std::array<bool, 6>& fixed() const { return body.fixed; }
+    /// A spot weld that failed (and let its nodes go): when; negative while it holds.
+    double failed_at() const { return st.failed_at; }
   };
   std::vector<Body> rigid_bodies() const;
 
@@ -151,6 +153,15 @@ private:
   /// One side's segments: out with their element, and (eroding surfaces) until exposed.
   void remove_failed_segments(const ContactSide& side, contact::NodeToSurface::State& st) const;
   bool element_failed(std::size_t block, std::size_t e) const;
+  /// Spot welds that can fail (weld_failure.cpp): the elements around their nodes (plastic
+  /// strain criterion); the failure check at the forces of t^{n+1}, releasing failed welds'
+  /// nodes; the effective plastic strain at a node, the mean over its elements of each
+  /// element's mean over its integration points.
+  void setup_weld_failure();
+  void check_welds();
+  double nodal_plastic_strain(std::size_t slot) const;
+  /// rigid_node_ from the bodies that hold (all but failed welds).
+  void mark_rigid_nodes();
   /// Velocity kick over h; returns the work of the velocity boundary conditions.
   double kick(double h, double t_target, bool to_full_step);
   void check_finite() const;
@@ -203,6 +214,14 @@ private:
   std::vector<std::int32_t> tie_slot_;    ///< per tied node, 4: its masters' places in tie_masters_
   std::vector<std::int32_t> tie_slot_of_; ///< per node: its place in tie_masters_ (-1: none)
   bool penalty_ties_ = false;
+  std::vector<std::size_t> failing_welds_; ///< the rigid bodies that are welds that can fail
+  /// For the plastic strain criterion: per node of those welds (in body order, the bodies in
+  /// failing_welds_ order) the range of weld_elements_ it owns, (block << 32) | element.
+  std::vector<std::int32_t> weld_element_offset_;
+  std::vector<std::int64_t> weld_elements_;
+  /// Per block: the index of its law's plastic strain (-1: none), the law's variables per
+  /// point and the element's points.
+  std::vector<std::array<int, 3>> block_plastic_;
   /// Work units of the element pass: runs of batches of one block, of a fixed size, run on any
   /// thread. Each element writes its corner forces; each node then sums its corners in the
   /// canonical order of `corners_` (on one thread: chunk by chunk, as they are made, which is

@@ -27,7 +27,42 @@ Vec3 solve(const Mat3& a, const Vec3& b) {
   return matvec(inverse(r), b);
 }
 
+/// The total force on the nodes and its moment about `com`, with the nodes' own moments.
+void resultant(const std::vector<std::int32_t>& nodes, const NodalState& n, const Vec3& com,
+               Vec3& f, Vec3& mo) {
+  f = {};
+  mo = {};
+  for (auto i : nodes) {
+    const Vec3 fi = {n.fix[i] + n.fex[i] + n.fcx[i], n.fiy[i] + n.fey[i] + n.fcy[i],
+                     n.fiz[i] + n.fez[i] + n.fcz[i]};
+    f = f + fi;
+    mo = mo + cross(Vec3{n.x[i], n.y[i], n.z[i]} - com, fi);
+    if (n.has_rotations())
+      mo = mo + Vec3{n.mix[i] + n.mex[i], n.miy[i] + n.mey[i], n.miz[i] + n.mez[i]};
+  }
+}
+
 } // namespace
+
+std::array<double, 2> RigidBody::weld_force(const State& st, const NodalState& n) const {
+  const auto i = failure.n1, j = failure.n2;
+  if (i < 0 || j < 0 || mass <= 0.0) return {0.0, 0.0};
+  Vec3 f, mo;
+  resultant(nodes, n, st.com, f, mo);
+  // The node's acceleration with the body: a + alpha x r + omega x (omega x r).
+  const Vec3 alpha = solve(st.inertia, mo - cross(st.omega, matvec(st.inertia, st.omega)));
+  const Vec3 r = Vec3{n.x[i], n.y[i], n.z[i]} - st.com;
+  const Vec3 a = (1.0 / mass) * f + cross(alpha, r) + cross(st.omega, cross(st.omega, r));
+  const Vec3 fi = {n.fix[i] + n.fex[i] + n.fcx[i], n.fiy[i] + n.fey[i] + n.fcy[i],
+                   n.fiz[i] + n.fez[i] + n.fcz[i]};
+  const Vec3 c = n.mass[i] * a - fi;
+  const Vec3 d = Vec3{n.x[j], n.y[j], n.z[j]} - Vec3{n.x[i], n.y[i], n.z[i]};
+  const double l = norm(d);
+  if (!(l > 0.0)) return {0.0, norm(c)};
+  const Vec3 e = (1.0 / l) * d;
+  const double fn = dot(c, e);
+  return {fn, norm(c - fn * e)};
+}
 
 RigidBody::State RigidBody::initialize(const NodalState& n) {
   State st;
@@ -72,15 +107,8 @@ double RigidBody::kick(State& st, NodalState& n, double h, double t_target, doub
   Vec3& v = st.v;
   Vec3& omega = st.omega;
   // Resultant force and moment about the centre of mass.
-  Vec3 f{}, mo{};
-  for (auto i : nodes) {
-    const Vec3 fi = {n.fix[i] + n.fex[i] + n.fcx[i], n.fiy[i] + n.fey[i] + n.fcy[i],
-                     n.fiz[i] + n.fez[i] + n.fcz[i]};
-    f = f + fi;
-    mo = mo + cross(Vec3{n.x[i], n.y[i], n.z[i]} - com, fi);
-    if (n.has_rotations())
-      mo = mo + Vec3{n.mix[i] + n.mex[i], n.miy[i] + n.mey[i], n.miz[i] + n.mez[i]};
-  }
+  Vec3 f, mo;
+  resultant(nodes, n, com, f, mo);
   const Vec3 v_before = v, w_before = omega;
   // m dv/dt = F;  I dw/dt = M - w x I w
   v = v + (h / mass) * f;

@@ -31,11 +31,30 @@ struct RigidBody {
     Vec3 com{};        ///< centre of mass
     Mat3 inertia{};    ///< about the centre of mass, global axes, current orientation
     Vec3 v{}, omega{}; ///< velocity of the centre of mass and angular velocity
+    /// A spot weld: the time it failed and let its nodes go (negative: it holds).
+    double failed_at = -1.0;
+    bool failed() const { return failed_at >= 0.0; }
     friend bool operator==(const State&, const State&) = default;
   };
 
+  /// When a spot weld lets its nodes go (*CONSTRAINED_SPOTWELD SN SS N M TF EP): once
+  /// (max(fn, 0) / SN)^N + (|fs| / SS)^M >= 1, fn and fs the weld's force along and across the
+  /// line of its two nodes (a term with SN or SS 0 left out), at time TF, or once the effective
+  /// plastic strain at one of its nodes reaches EP.
+  struct WeldFailure {
+    double sn = 0, ss = 0, n = 0, m = 0, tf = 1e20, ep = 1e20;
+    std::int32_t n1 = -1, n2 = -1; ///< the two nodes of a force criterion (N1, N2)
+    bool by_force() const { return sn > 0.0 || ss > 0.0; }
+    bool any() const { return by_force() || tf < 1e20 || ep < 1e20; }
+  };
+  /// The force a weld of two nodes puts on node n1, at the state's forces and motion: the
+  /// node's mass times its acceleration with the body, less the other forces on it. Returns
+  /// the force along the line from n1 to n2 (positive: tension) and across it.
+  std::array<double, 2> weld_force(const State& st, const NodalState& n) const;
+
   model::Id part = 0;
-  bool weld = false; ///< the nodes of spot welds (*CONSTRAINED_SPOTWELD, ..._WELD_SPOT)
+  bool weld = false;   ///< the nodes of spot welds (*CONSTRAINED_SPOTWELD, ..._WELD_SPOT)
+  WeldFailure failure; ///< a weld's failure (none: any() false)
   std::vector<std::int32_t> nodes;
   double mass = 0.0;           ///< set by initialize()
   Vec3 com0{};                 ///< centre of mass at t = 0, set by initialize()

@@ -1142,6 +1142,7 @@ Setup build_setup(const model::Model& model) {
       return i;
     };
     std::vector<char> welded(mesh.num_nodes(), 0);
+    std::vector<std::vector<Index>> weld_nodes;
     for (const auto& w : model.welds) {
       const std::vector<Index> nodes = w.nsid ? node_set(model, s, w.nsid, w.pos, "NSID") : [&] {
         std::vector<Index> v;
@@ -1153,6 +1154,7 @@ Setup build_setup(const model::Model& model) {
         const Index a = root(nodes.front()), b = root(i);
         if (a != b) parent[std::max(a, b)] = std::min(a, b);
       }
+      weld_nodes.push_back(nodes);
     }
     std::map<Index, std::size_t> body_of_root;
     for (std::size_t i = 0; i < welded.size(); ++i) {
@@ -1165,6 +1167,44 @@ Setup build_setup(const model::Model& model) {
         s.rigid_bodies.push_back(std::move(body));
       }
       s.rigid_bodies[it->second].nodes.push_back(static_cast<std::int32_t>(i));
+    }
+    // Failure: of a weld that is a body of its own (a weld sharing a node with another would
+    // let go of both).
+    for (std::size_t k = 0; k < model.welds.size(); ++k) {
+      const model::Weld& w = model.welds[k];
+      if (!w.can_fail()) continue;
+      RigidBody& body = s.rigid_bodies[body_of_root.at(root(weld_nodes[k].front()))];
+      const char* field = w.sn > 0 ? "SN" : w.ss > 0 ? "SS" : w.tf < 1e20 ? "TF" : "EP";
+      if (body.nodes.size() != weld_nodes[k].size() || body.failure.any())
+        throw InputError(w.pos, field,
+                         "a spot weld that can fail must not share a node with another weld "
+                         "(node " +
+                             std::to_string(mesh.node_id[weld_nodes[k].front()]) +
+                             " and the welds it is in would all let go at once)");
+      auto& f = body.failure;
+      f.sn = w.sn;
+      f.ss = w.ss;
+      f.n = w.n;
+      f.m = w.m;
+      f.tf = w.tf;
+      f.ep = w.ep;
+      if (!f.by_force()) continue;
+      if (weld_nodes[k].size() != 2)
+        throw InputError(w.pos, field,
+                         "failure by force needs a weld of two nodes (its normal is the line "
+                         "between them); the set has " +
+                             std::to_string(weld_nodes[k].size()));
+      f.n1 = static_cast<std::int32_t>(weld_nodes[k][0]);
+      f.n2 = static_cast<std::int32_t>(weld_nodes[k][1]);
+      const Index a = weld_nodes[k][0], b = weld_nodes[k][1];
+      const double d =
+          std::hypot(mesh.x0[a] - mesh.x0[b], mesh.y0[a] - mesh.y0[b], mesh.z0[a] - mesh.z0[b]);
+      if (!(d > 0.0))
+        throw InputError(w.pos, field,
+                         "nodes " + std::to_string(mesh.node_id[a]) + " and " +
+                             std::to_string(mesh.node_id[b]) +
+                             " coincide: failure by force needs the weld's normal, the line "
+                             "between its nodes");
     }
   }
   // A node moves with one body.

@@ -390,7 +390,7 @@ TEST(SpotWeld, WeldsLinkTwoBarsAndMatchANodalRigidBody) {
   ASSERT_EQ(g.run([](const solver::Solver&, bool) {}), solver::Termination::Normal);
   ASSERT_EQ(r.run([](const solver::Solver&, bool) {}), solver::Termination::Normal);
   EXPECT_TRUE(g.state().nodes == r.state().nodes);
-  // Welds sharing a node are one body; failure is refused.
+  // Welds sharing a node are one body; a force at failure needs its exponent.
   solver::Solver m(
       io::read_deck_string(two_bars("*CONSTRAINED_SPOTWELD\n13,101\n101,14\n"), "shared.k"), {});
   ASSERT_EQ(m.setup().rigid_bodies.size(), 1u);

@@ -62,8 +62,31 @@ void read_constrained_extra_nodes(ReadContext& ctx, const Block& block) {
   }
 }
 
+/// The failure fields of a weld: forces at failure and their exponents (an exponent must be
+/// given for a force that is), the failure time and the plastic strain at failure (0 or blank:
+/// none, as 1e20).
+void read_weld_failure(const Card& c, const char* tf, const char* ep, model::Weld& w) {
+  auto nonnegative = [&](const char* f) {
+    const double v = c.real(f);
+    if (v < 0.0) throw c.error(f, "must not be negative (0: no failure by this criterion)");
+    return v;
+  };
+  w.sn = nonnegative("SN");
+  w.ss = nonnegative("SS");
+  w.n = c.real("N");
+  w.m = c.real("M");
+  if (w.sn > 0.0 && !(w.n > 0.0))
+    throw c.error("N", "give the exponent of the normal force (SN is " + c.text("SN") + ")");
+  if (w.ss > 0.0 && !(w.m > 0.0))
+    throw c.error("M", "give the exponent of the shear force (SS is " + c.text("SS") + ")");
+  const double t = nonnegative(tf), e = nonnegative(ep);
+  w.tf = t > 0.0 ? t : 1e20;
+  w.ep = e > 0.0 ? e : 1e20;
+}
+
 /// Cards `N1 N2 SN SS N M TF EP` (with _ID, `WID` before them): the two nodes move as one
-/// rigid body. Failure (SN, SS, TF, EP) is refused: a weld that never fails is what is run.
+/// rigid body until the weld fails: by its forces, (max(fn, 0) / SN)^N + (|fs| / SS)^M >= 1, at
+/// time TF, or once the nodal effective plastic strain at either node reaches EP.
 void read_constrained_spotweld(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef id_card[] = {{"WID"}};
   static constexpr FieldDef layout[] = {{"N1"}, {"N2"}, {"SN"}, {"SS"},
@@ -74,13 +97,7 @@ void read_constrained_spotweld(ReadContext& ctx, const Block& block) {
     model::Weld w;
     w.nodes = {c.positive_id("N1"), c.positive_id("N2")};
     if (w.nodes[0] == w.nodes[1]) throw c.error("N2", "a spot weld joins two distinct nodes");
-    c.require_zero("SN", "failure at a normal force");
-    c.require_zero("SS", "failure at a shear force");
-    for (const char* f : {"TF", "EP"})
-      if (const double v = c.real(f); v != 0 && v < 1e20)
-        throw c.unsupported(f, c.text(f) + " (spot weld failure)");
-    c.real("N");
-    c.real("M");
+    read_weld_failure(c, "TF", "EP", w);
     w.keyword = "*CONSTRAINED_SPOTWELD";
     w.pos = c.pos();
     ctx.model.welds.push_back(std::move(w));
@@ -88,7 +105,8 @@ void read_constrained_spotweld(ReadContext& ctx, const Block& block) {
 }
 
 /// _SPOT: card 1 `WID NSID CID FILTER WINDOW NPRT`, card 2 `TFAIL EPSF SN SS N M`: the set's
-/// nodes move as one rigid body; failure (TFAIL, EPSF, SN, SS) and a local system are refused.
+/// nodes move as one rigid body until the weld fails (as *CONSTRAINED_SPOTWELD); a local system
+/// and filtered forces are refused.
 void read_constrained_generalized_weld(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef card1[] = {{"WID"},    {"NSID"},   {"CID"},
                                        {"FILTER"}, {"WINDOW"}, {"NPRT"}};
@@ -101,17 +119,14 @@ void read_constrained_generalized_weld(ReadContext& ctx, const Block& block) {
     model::Weld w;
     w.nsid = c.positive_id("NSID");
     c.require_zero("CID", "local coordinate system");
-    c.integer("FILTER");
+    const int filter = c.integer("FILTER");
     c.real("WINDOW");
     c.integer("NPRT");
     const Card f = cards.next(card2);
-    for (const char* field : {"TFAIL", "EPSF"})
-      if (const double v = f.real(field); v != 0 && v < 1e20)
-        throw f.unsupported(field, f.text(field) + " (weld failure)");
-    f.require_zero("SN", "failure at a normal force");
-    f.require_zero("SS", "failure at a shear force");
-    f.real("N");
-    f.real("M");
+    read_weld_failure(f, "TFAIL", "EPSF", w);
+    // Filtering averages the forces the failure criterion reads.
+    if (filter > 1 && (w.sn > 0.0 || w.ss > 0.0))
+      throw c.unsupported("FILTER", c.text("FILTER") + " (filtered forces for weld failure)");
     w.keyword = "*CONSTRAINED_GENERALIZED_WELD_SPOT";
     w.pos = c.pos();
     ctx.model.welds.push_back(std::move(w));

@@ -14,7 +14,7 @@
 namespace crumple::io {
 
 struct Dump {
-  static constexpr std::uint32_t kVersion = 3;
+  static constexpr std::uint32_t kVersion = 4;
   std::uint64_t deck_hash = 0; ///< model::Model::source_hash of the deck that made it
   std::int64_t cycle = 0;
   double time = 0.0;
