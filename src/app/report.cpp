@@ -249,10 +249,11 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
     if (!b.body.weld)
       fmt::print(out,
                  "Rigid body {:<11} {} {}: {} nodes, mass {:.6g}, centre ({:.6g}, {:.6g}, {:.6g}), "
-                 "velocity ({:.6g}, {:.6g}, {:.6g}){}\n",
+                 "velocity ({:.6g}, {:.6g}, {:.6g}){}{}\n",
                  b.part(), model.parts.contains(b.part()) ? "part" : "nodal rigid body", b.part(),
                  b.node_count(), b.mass(), b.com()[0], b.com()[1], b.com()[2], b.v()[0], b.v()[1],
-                 b.v()[2], b.body.motions.empty() ? "" : ", prescribed motion");
+                 b.v()[2], b.body.motions.empty() ? "" : ", prescribed motion",
+                 b.body.given ? ", mass and inertia given" : "");
   for (const auto& c : s.contacts()) {
     const auto& ci = *std::find_if(model.contacts.begin(), model.contacts.end(),
                                    [&](const auto& x) { return x.id == c.id; });

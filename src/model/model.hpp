@@ -86,10 +86,27 @@ struct SectionBeam {
   SourcePos pos;
 };
 
+/// *PART_INERTIA, *CONSTRAINED_NODAL_RIGID_BODY_INERTIA: a rigid body's mass, centre of mass,
+/// inertia tensor and initial velocity given, in place of those of its nodes.
+struct GivenInertia {
+  std::array<double, 3> c{}; ///< XC YC ZC (NODEID's position if NODEID is given)
+  Id node = 0;               ///< NODEID
+  double tm = 0;             ///< TM
+  std::array<double, 6> i{}; ///< about the centre: xx xy xz yy yz zz
+  /// IRCS 1: i holds the principal moments (xx yy zz) along the axes of `cid` or, with CID 0,
+  /// of the vectors XL YL ZL (local x) and XLIP YLIP ZLIP (in the local x-y plane).
+  int ircs = 0;
+  std::array<double, 6> axes{};
+  Id cid = 0;
+  std::array<double, 3> vt{}, vr{}; ///< VTX VTY VTZ, VRX VRY VRZ
+  SourcePos pos;                    ///< the card of XC ... TM
+};
+
 struct Part {
   Id id = 0;
   std::string title;
   Id secid = 0, mid = 0, eosid = 0, hgid = 0;
+  std::optional<GivenInertia> inertia; ///< *PART_INERTIA
   SourcePos pos;
 };
 
@@ -320,10 +337,7 @@ struct PrescribedMotion {
 struct NodalRigidBody {
   Id pid = 0, nsid = 0;
   int cmo = 0, con1 = 0, con2 = 0;
-  /// MAT_100: EH (plastic hardening modulus; SIGY the yield stress, EFAIL is `fail`) and the
-  /// resultants at failure NRR, NRS, NRT, MRR, MSS, MTT (0: the component is not considered).
-  double eh = 0, weld_dt = 0; ///< weld_dt: DT, the step the weld's mass is scaled to (0: none)
-  std::array<double, 6> weld_failure{};
+  std::optional<GivenInertia> inertia; ///< _INERTIA
   SourcePos pos;
 };
 
@@ -344,6 +358,7 @@ struct Weld {
 /// *CONSTRAINED_RIGID_BODIES: rigid part PIDC moves with rigid part PIDL (one body).
 struct RigidBodyMerge {
   Id pidl = 0, pidc = 0;
+  int iflag = 0; ///< 1: PIDC's mass updates PIDL's *PART_INERTIA
   SourcePos pos;
 };
 
@@ -359,6 +374,7 @@ struct RigidInitialVelocity {
 struct ExtraNodes {
   Id pid = 0, target = 0;
   bool is_set = false;
+  int iflag = 0; ///< _SET IFLAG: 1, the nodes' masses update a *PART_INERTIA body's
   SourcePos pos;
 };
 
@@ -412,6 +428,10 @@ struct InitialVelocity {
   double omega = 0; ///< about axis (n) through point (xc)
   std::array<double, 3> xc{}, axis{};
   std::string keyword; ///< as written, e.g. "*INITIAL_VELOCITY_GENERATION" (for messages)
+  /// IRIGID: the given velocities of *PART_INERTIA bodies this card overrides: those of the
+  /// parts of part set `irigid` (> 0), of every such body (-2), none (0); _GENERATION: 1,
+  /// those of the parts it sets.
+  Id irigid = 0;
   SourcePos pos;
 };
 

@@ -64,6 +64,19 @@ Solver::Solver(Setup problem, RunOptions options)
   setup_.w0 = {};
   n.mass = lumped_masses(mesh, mesh.rotations ? &n.inertia : nullptr);
   for (const auto& [node, m] : setup_.point_masses) n.mass[node] += m;
+  // A body of given mass (*PART_INERTIA): its nodes' masses scaled to it, so that contacts,
+  // walls and springs meet the body's mass; its body loads act at its given centre (below).
+  given_node_.assign(nn, 0);
+  for (const auto& body : setup_.rigid_bodies) {
+    if (!body.given) continue;
+    double m = 0.0;
+    for (const auto i : body.nodes) m += n.mass[i];
+    for (const auto i : body.nodes) {
+      n.mass[i] = m > 0.0 ? n.mass[i] * (body.given->mass / m)
+                          : body.given->mass / static_cast<double>(body.nodes.size());
+      given_node_[i] = 1;
+    }
+  }
   // Discrete elements have no mass: their stable steps come from their nodes' (which have
   // mass: build_setup checks).
   for (auto& b : setup_.mesh.blocks) {
@@ -77,13 +90,23 @@ Solver::Solver(Setup problem, RunOptions options)
   moment_loads_ = std::any_of(setup_.point_loads.begin(), setup_.point_loads.end(),
                               [](const PointLoad& p) { return p.comp >= 3; });
   rigid_ = setup_.rigid_bodies;
+  body_load_.assign(rigid_.size(), Vec3{});
+  for (std::size_t b = 0; b < rigid_.size(); ++b) {
+    if (!rigid_[b].given) continue;
+    given_bodies_.push_back(b);
+    // The body loads that act on the body: on every node, or on the parts of one of its nodes.
+    for (std::size_t k = 0; k < setup_.body.size(); ++k) {
+      const auto& nodes = setup_.body[k].nodes;
+      if (nodes.empty() || std::any_of(rigid_[b].nodes.begin(), rigid_[b].nodes.end(), [&](auto i) {
+            return std::binary_search(nodes.begin(), nodes.end(), static_cast<Index>(i));
+          }))
+        given_loads_.push_back({b, k});
+    }
+  }
   rigid_node_.assign(nn, 0);
   for (auto& body : rigid_) {
     RigidBody::State bs = body.initialize(n);
-    if (body.initial_given) {
-      bs.v = body.initial_v;
-      bs.omega = body.initial_omega;
-    }
+    if (body.initial_given) body.set_motion(bs, body.initial_v, body.initial_omega);
     for (auto i : body.nodes) {
       rigid_node_[i] = 1;
       // The body's own initial motion: v + omega x r at every node.
@@ -485,7 +508,7 @@ double Solver::kick(double h, double t_target, bool to_full_step) {
     if (!state_.rigid_bodies[b].failed())
       work += rigid_[b].kick(state_.rigid_bodies[b], n, h, t_target, state_.time,
                              to_full_step ? state_.dt_prev : state_.dt, to_full_step, damp,
-                             d_t > 0.0 ? &state_.energy.damping : nullptr);
+                             d_t > 0.0 ? &state_.energy.damping : nullptr, body_load_[b]);
   move_tied_slaves();
   for (const DofMotion& bc : setup_.motions)
     if (tied_slave_[bc.node]) apply(bc);
@@ -505,12 +528,25 @@ void Solver::synchronize_velocities() {
     w_con += n.vx[i] * n.fcx[i] + n.vy[i] * n.fcy[i] + n.vz[i] * n.fcz[i];
   }
   if (moment_loads_) w_ext += external_moment_power(n);
+  w_ext += given_load_power();
   en.external_work += h * w_ext;
   en.contact_work -= h * w_con;
   // At t = 0 (h = 0) the kick only applies the velocity conditions to the initial state.
   const double w_bc = kick(h, state_.time, true);
   if (state_.initialized) en.external_work += w_bc;
   en.kinetic = kinetic_energy(n);
+  // Bodies of given mass and inertia: their own kinetic energy, not their nodes'.
+  for (const std::size_t b : given_bodies_) {
+    const RigidBody::State& st = state_.rigid_bodies[b];
+    if (st.failed()) continue;
+    double nodal = 0.0;
+    for (const auto i : rigid_[b].nodes) {
+      nodal += n.mass[i] * (n.vx[i] * n.vx[i] + n.vy[i] * n.vy[i] + n.vz[i] * n.vz[i]);
+      if (n.has_rotations())
+        nodal += n.inertia[i] * (n.wx[i] * n.wx[i] + n.wy[i] * n.wy[i] + n.wz[i] * n.wz[i]);
+    }
+    en.kinetic += rigid_[b].kinetic_energy(st) - 0.5 * nodal;
+  }
   for (std::size_t k = 0; k < walls_.size(); ++k)
     en.kinetic += walls_[k].kinetic_energy(state_.walls[k]);
 }
@@ -535,6 +571,7 @@ void Solver::advance_nodes() {
   for (std::size_t b = 0; b < rigid_.size(); ++b)
     if (!state_.rigid_bodies[b].failed()) rigid_[b].drift(state_.rigid_bodies[b], n, dt);
   if (moment_loads_) w_ext += external_moment_power(n);
+  w_ext += given_load_power();
   en.external_work += 0.5 * dt * w_ext;
   en.contact_work -= 0.5 * dt * w_con;
   state_.time += dt;
@@ -687,6 +724,13 @@ void Solver::compute_element_forces() {
     const auto& b = mesh.blocks[dt_block];
     step.governing = {b.element_id[total.dt_element], b.part_id, total.dt_min};
   }
+}
+
+double Solver::given_load_power() const {
+  double p = 0.0;
+  for (const std::size_t b : given_bodies_)
+    if (!state_.rigid_bodies[b].failed()) p += dot(body_load_[b], state_.rigid_bodies[b].v);
+  return p;
 }
 
 std::size_t Solver::failed_elements() const {
@@ -897,14 +941,24 @@ void Solver::compute_external_forces(double t) {
                                            : n.mez;
     f[p.node] += p.sf * p.curve->eval(t);
   }
-  // Body loads: base acceleration, nodal force -m SF f(t) along the axis.
+  // Body loads: base acceleration, nodal force -m SF f(t) along the axis; on a body of given
+  // mass, the force -M SF f(t) at its centre.
+  const bool given = !given_bodies_.empty();
+  for (auto& l : body_load_) l = {};
   for (const auto& b : setup_.body) {
     const double a = b.sf * (b.curve ? b.curve->eval(t) : 1.0);
     std::vector<double>& f = b.axis == 0 ? n.fex : b.axis == 1 ? n.fey : n.fez;
-    if (b.nodes.empty())
-      for (std::size_t i = 0; i < f.size(); ++i) f[i] -= n.mass[i] * a;
-    else // *LOAD_BODY_PARTS
-      for (const Index i : b.nodes) f[i] -= n.mass[i] * a;
+    if (b.nodes.empty()) {
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (!given || !given_node_[i]) f[i] -= n.mass[i] * a;
+    } else { // *LOAD_BODY_PARTS
+      for (const Index i : b.nodes)
+        if (!given || !given_node_[i]) f[i] -= n.mass[i] * a;
+    }
+  }
+  for (const auto& [body, k] : given_loads_) {
+    const auto& b = setup_.body[k];
+    body_load_[body][b.axis] -= rigid_[body].mass * b.sf * (b.curve ? b.curve->eval(t) : 1.0);
   }
   // Segment pressure, a follower load on the current geometry: positive p acts against the
   // segment normal; each corner takes a quarter (a third on triangles) of -p A.

@@ -165,6 +165,8 @@ private:
   /// Velocity kick over h; returns the work of the velocity boundary conditions.
   double kick(double h, double t_target, bool to_full_step);
   void check_finite() const;
+  /// The power of the body loads on bodies of given mass, at their current velocity.
+  double given_load_power() const;
   /// *CONTROL_TERMINATION ENDENG and ENDMAS: the energy ratio's change and the mass added by
   /// mass scaling, in percent, above which the run ends (error termination).
   void check_termination_bounds() const;
@@ -203,6 +205,12 @@ private:
   std::vector<Interface> contacts_;
   std::vector<RigidBody> rigid_; ///< the rigid bodies' definitions
   std::vector<char> rigid_node_; ///< nodes that move with a rigid body
+  /// Bodies of given mass (*PART_INERTIA): their indices; their nodes; (body, body load) pairs
+  /// of the loads on them; the force of those loads on each body (zero for the others).
+  std::vector<std::size_t> given_bodies_;
+  std::vector<char> given_node_;
+  std::vector<std::pair<std::size_t, std::size_t>> given_loads_;
+  std::vector<Vec3> body_load_;
   std::vector<char> tied_slave_; ///< slave nodes of constraint ties (they follow their masters)
   std::vector<double> tie_mass_, tie_inertia_; ///< carried for tied slaves (empty: no ties)
   std::vector<Index> tie_masters_;             ///< master nodes of constraint ties, ascending

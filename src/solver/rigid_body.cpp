@@ -96,12 +96,30 @@ RigidBody::State RigidBody::initialize(const NodalState& n) {
   }
   st.v = mass > 0.0 ? (1.0 / mass) * p : Vec3{};
   st.omega = solve(inertia, l);
+  if (given) {
+    // The fitted motion at the given centre; the given mass and inertia.
+    st.v = st.v + cross(st.omega, given->com - com);
+    mass = given->mass;
+    com = com0 = given->com;
+    inertia = given->inertia;
+  }
+  st.l = matvec(inertia, st.omega);
   return st;
+}
+
+void RigidBody::set_motion(State& st, const Vec3& v, const Vec3& omega) const {
+  st.v = v;
+  st.omega = omega;
+  st.l = matvec(st.inertia, omega);
+}
+
+double RigidBody::kinetic_energy(const State& st) const {
+  return 0.5 * mass * dot(st.v, st.v) + 0.5 * dot(st.omega, matvec(st.inertia, st.omega));
 }
 
 double RigidBody::kick(State& st, NodalState& n, double h, double t_target, double t_now,
                        double dt_next, bool to_full_step, const std::array<double, 6>& damping,
-                       double* damped) const {
+                       double* damped, const Vec3& load) const {
   const Vec3& com = st.com;
   const Mat3& inertia = st.inertia;
   Vec3& v = st.v;
@@ -109,10 +127,15 @@ double RigidBody::kick(State& st, NodalState& n, double h, double t_target, doub
   // Resultant force and moment about the centre of mass.
   Vec3 f, mo;
   resultant(nodes, n, com, f, mo);
+  f = f + load;
   const Vec3 v_before = v, w_before = omega;
   // m dv/dt = F;  I dw/dt = M - w x I w
   v = v + (h / mass) * f;
-  omega = omega + h * solve(inertia, mo - cross(omega, matvec(inertia, omega)));
+  // In angular momentum, dL/dt = M (global axes; I turns with the body in drift): a body free
+  // of moments keeps L to round-off, whatever its inertia.
+  st.l = st.l + h * mo;
+  omega = solve(inertia, st.l);
+  const Vec3 w_kicked = omega;
   if (damped) {
     // Mass-proportional damping of the body's motion, implicit over h: v / (1 + D h).
     const double e0 = 0.5 * mass * dot(v, v) + 0.5 * dot(omega, matvec(inertia, omega));
@@ -152,6 +175,7 @@ double RigidBody::kick(State& st, NodalState& n, double h, double t_target, doub
   // The impulses are m (v - v_free) and I (omega - omega_free).
   const double work = 0.5 * mass * dot(v - v_free, v_before + v) +
                       0.5 * dot(matvec(inertia, omega - w_free), w_before + omega);
+  if (omega != w_kicked) st.l = matvec(inertia, omega); // damped or constrained
   for (auto i : nodes) {
     const Vec3 vi = v + cross(omega, Vec3{n.x[i], n.y[i], n.z[i]} - com);
     n.vx[i] = vi[0];

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace crumple::solver {
@@ -31,6 +32,7 @@ struct RigidBody {
     Vec3 com{};        ///< centre of mass
     Mat3 inertia{};    ///< about the centre of mass, global axes, current orientation
     Vec3 v{}, omega{}; ///< velocity of the centre of mass and angular velocity
+    Vec3 l{};          ///< angular momentum about the centre of mass, I omega
     /// A spot weld: the time it failed and let its nodes go (negative: it holds).
     double failed_at = -1.0;
     bool failed() const { return failed_at >= 0.0; }
@@ -60,22 +62,37 @@ struct RigidBody {
   Vec3 com0{};                 ///< centre of mass at t = 0, set by initialize()
   std::array<bool, 6> fixed{}; ///< CON1 / CON2 constraints (translations, rotations)
   std::vector<RigidMotion> motions;
-  /// *INITIAL_VELOCITY_RIGID_BODY: the body's initial v and omega, instead of the fit to its
-  /// nodes' initial velocities.
+  /// *PART_INERTIA, *CONSTRAINED_NODAL_RIGID_BODY_INERTIA: the body's mass, centre of mass and
+  /// inertia about it (global axes, at t = 0), given in place of its nodes'.
+  struct Given {
+    double mass = 0.0;
+    Vec3 com{};
+    Mat3 inertia{};
+  };
+  std::optional<Given> given;
+  /// *INITIAL_VELOCITY_RIGID_BODY, *PART_INERTIA: the body's initial v (of its centre of mass)
+  /// and omega, instead of the fit to its nodes' initial velocities.
   bool initial_given = false;
   Vec3 initial_v{}, initial_omega{};
 
-  /// Mass, centre and inertia from the nodal masses; v and omega from the nodal velocities
-  /// (a least-squares fit: momentum and angular momentum are kept).
+  /// Mass, centre and inertia from the nodal masses (or the given ones); v and omega from the
+  /// nodal velocities (a least-squares fit: momentum and angular momentum are kept; with a given
+  /// centre, v is the fitted motion's velocity there).
   State initialize(const NodalState& n);
+  /// Sets the body's motion (and its angular momentum to match).
+  void set_motion(State& st, const Vec3& v, const Vec3& omega) const;
   /// Velocity kick over h with the nodal forces, then constraints and prescribed motions at
   /// t_target; sets the nodes' velocities v + omega x r. Returns the work of the constraints.
   /// `damping`: mass-proportional damping rate of each component (x, y, z, rx, ry, rz; zero for
   /// none), applied to the free motion before the constraints; the kinetic energy it takes is
   /// added to `damped`.
+  /// `load`: a force on the body at its centre of mass besides its nodes' (the body loads of a
+  /// body with a given mass).
   double kick(State& st, NodalState& n, double h, double t_target, double t_now, double dt_next,
               bool to_full_step, const std::array<double, 6>& damping = {},
-              double* damped = nullptr) const;
+              double* damped = nullptr, const Vec3& load = {}) const;
+  /// Kinetic energy of the body's motion, 1/2 M v.v + 1/2 omega.I omega.
+  double kinetic_energy(const State& st) const;
   /// Moves the body and its nodes over dt: x_c += dt v, rotation by dt omega (Rodrigues).
   void drift(State& st, NodalState& n, double dt) const;
 };

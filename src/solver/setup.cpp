@@ -1070,13 +1070,60 @@ Setup build_setup(const model::Model& model) {
     std::sort(v.begin(), v.end());
     v.erase(std::unique(v.begin(), v.end()), v.end());
   };
+  // *PART_INERTIA, _INERTIA: the given mass, centre and inertia (global axes); the given
+  // velocity unless an *INITIAL_VELOCITY with IRIGID replaces it (the fit to the nodes' then).
+  auto give = [&](RigidBody& body, const model::GivenInertia& g) {
+    RigidBody::Given v;
+    v.mass = g.tm;
+    v.com = {g.c[0], g.c[1], g.c[2]};
+    if (g.node != 0) {
+      const Index n = node_of(s, g.node, g.pos, "NODEID");
+      v.com = {mesh.x0[n], mesh.y0[n], mesh.z0[n]};
+    }
+    const auto& i = g.i;
+    if (g.ircs == 0) {
+      v.inertia = {{{i[0], i[1], i[2]}, {i[1], i[3], i[4]}, {i[2], i[4], i[5]}}};
+    } else {
+      Mat3 r;
+      if (g.cid != 0) {
+        const auto cs = model.coordinate_systems.find(g.cid);
+        if (cs == model.coordinate_systems.end())
+          throw InputError(g.pos, "CID",
+                           "coordinate system " + std::to_string(g.cid) + " is not defined");
+        r = coordinate_axes(cs->second, mesh);
+      } else {
+        model::CoordinateSystem cs;
+        cs.kind = model::CoordinateSystem::Kind::Vector;
+        std::copy(g.axes.begin(), g.axes.end(), cs.v.begin());
+        cs.pos = g.pos;
+        r = coordinate_axes(cs, mesh);
+      }
+      // I = sum_k I_k e_k e_k^T, e_k the local axes (the rows of r).
+      const double p[3] = {i[0], i[3], i[5]};
+      v.inertia = {};
+      for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) v.inertia[a][b] += p[k] * r[k][a] * r[k][b];
+    }
+    body.given = v;
+    body.initial_given = true;
+    body.initial_v = {g.vt[0], g.vt[1], g.vt[2]};
+    body.initial_omega = {g.vr[0], g.vr[1], g.vr[2]};
+  };
   for (const auto& b : mesh.blocks) {
     if (!b.rigid) continue;
     RigidBody body;
     body.part = b.part_id;
+    if (const auto& in = model.parts.at(b.part_id).inertia) give(body, *in);
     body.nodes.assign(b.conn.begin(), b.conn.end());
     for (const auto& x : model.extra_nodes) {
       if (x.pid != b.part_id) continue;
+      if (body.given && x.iflag == 1)
+        throw InputError(x.pos, "IFLAG",
+                         "1 (the extra nodes' masses update the *PART_INERTIA of part " +
+                             std::to_string(b.part_id) +
+                             ") is not supported: give the body's "
+                             "mass and inertia with them included, IFLAG 0");
       const std::vector<Index> extra = x.is_set
                                            ? node_set(model, s, x.target, x.pos, "NSID")
                                            : std::vector<Index>{node_of(s, x.target, x.pos, "NID")};
@@ -1099,6 +1146,18 @@ Setup build_setup(const model::Model& model) {
       return it;
     };
     const auto c = body_of(r.pidc);
+    if (c->given)
+      throw InputError(r.pos, "PIDC",
+                       "rigid part " + std::to_string(r.pidc) +
+                           " has a *PART_INERTIA and joins another body: give the merged body's "
+                           "mass and inertia on the lead part " +
+                           std::to_string(r.pidl));
+    if (body_of(r.pidl)->given && r.iflag == 1)
+      throw InputError(r.pos, "IFLAG",
+                       "1 (the merged part's mass updates the *PART_INERTIA of part " +
+                           std::to_string(r.pidl) +
+                           ") is not supported: IFLAG 0, with the "
+                           "merged part included in the given mass and inertia");
     std::vector<std::int32_t> moved = std::move(c->nodes);
     s.rigid_bodies.erase(c);
     auto l = body_of(r.pidl);
@@ -1119,7 +1178,32 @@ Setup build_setup(const model::Model& model) {
     body.nodes.assign(nodes.begin(), nodes.end());
     unique_sorted(body.nodes);
     constrain(body, nrb.cmo, nrb.con1, nrb.con2);
+    if (nrb.inertia) give(body, *nrb.inertia);
     s.rigid_bodies.push_back(std::move(body));
+  }
+  // IRIGID: an *INITIAL_VELOCITY's velocity replaces the given one of the bodies it names.
+  for (const auto& iv : model.initial_velocities) {
+    if (iv.irigid == 0) continue;
+    std::vector<model::Id> parts;
+    bool all = iv.irigid == -2;
+    if (iv.keyword.rfind("*INITIAL_VELOCITY_GENERATION", 0) == 0) {
+      using T = model::InitialVelocity::Target;
+      all = iv.target == T::All;
+      if (iv.target == T::Part) parts.push_back(iv.id);
+      if (iv.target == T::PartSet) {
+        const auto it = model.part_sets.find(iv.id);
+        if (it != model.part_sets.end()) parts = it->second.parts;
+      }
+    } else if (iv.irigid > 0) {
+      const auto it = model.part_sets.find(iv.irigid);
+      if (it == model.part_sets.end())
+        throw InputError(iv.pos, "IRIGID",
+                         "part set " + std::to_string(iv.irigid) + " is not defined");
+      parts = it->second.parts;
+    }
+    for (auto& body : s.rigid_bodies)
+      if (body.given && (all || std::find(parts.begin(), parts.end(), body.part) != parts.end()))
+        body.initial_given = false;
   }
   for (const auto& r : model.rigid_initial_velocities) {
     const auto it = std::find_if(s.rigid_bodies.begin(), s.rigid_bodies.end(),

@@ -2,18 +2,59 @@
 /// *ELEMENT_MASS. References are checked later, in validate_model.
 #include "io/keyword/handlers.hpp"
 
+#include <algorithm>
+
 namespace crumple::io::keyword {
 
-/// Card `PID CID NSID PNODE IPRT DRFLAG RRFLAG`, then with _SPC `CMO CON1 CON2`. One body per
-/// card pair; CID, PNODE, DRFLAG and RRFLAG (a local system, a reference node at the mass
-/// centre, released degrees of freedom) are refused; IPRT (output) has no effect.
+model::GivenInertia read_given_inertia(CardStream& cards) {
+  static constexpr FieldDef card1[] = {{"XC"}, {"YC"}, {"ZC"}, {"TM"}, {"IRCS"}, {"NODEID"}};
+  static constexpr FieldDef card2[] = {{"IXX"}, {"IXY"}, {"IXZ"}, {"IYY"}, {"IYZ"}, {"IZZ"}};
+  static constexpr FieldDef card3[] = {{"VTX"}, {"VTY"}, {"VTZ"}, {"VRX"}, {"VRY"}, {"VRZ"}};
+  static constexpr FieldDef card4[] = {{"XL"},   {"YL"},   {"ZL"}, {"XLIP"},
+                                       {"YLIP"}, {"ZLIP"}, {"CID"}};
+  model::GivenInertia g;
+  const Card c = cards.next(card1);
+  g.c = {c.real("XC"), c.real("YC"), c.real("ZC")};
+  g.tm = c.real("TM");
+  if (!(g.tm > 0.0))
+    throw c.error("TM", "the body's mass must be positive, got '" + c.text("TM") + "'");
+  g.ircs = c.integer("IRCS");
+  if (g.ircs != 0 && g.ircs != 1)
+    throw c.error("IRCS", "must be 0 (global tensor) or 1 (principal moments and axes), got '" +
+                              c.text("IRCS") + "'");
+  g.node = c.id("NODEID");
+  if (g.node < 0) throw c.error("NODEID", "must not be negative");
+  g.pos = c.pos();
+  const Card i = cards.next(card2);
+  int k = 0;
+  for (const char* f : {"IXX", "IXY", "IXZ", "IYY", "IYZ", "IZZ"}) g.i[k++] = i.real(f);
+  for (const char* f : {"IXX", "IYY", "IZZ"})
+    if (!(i.real(f) > 0.0))
+      throw i.error(f, "a moment of inertia must be positive, got '" + i.text(f) + "'");
+  const Card v = cards.next(card3);
+  g.vt = {v.real("VTX"), v.real("VTY"), v.real("VTZ")};
+  g.vr = {v.real("VRX"), v.real("VRY"), v.real("VRZ")};
+  if (g.ircs == 1) {
+    const Card a = cards.next(card4);
+    k = 0;
+    for (const char* f : {"XL", "YL", "ZL", "XLIP", "YLIP", "ZLIP"}) g.axes[k++] = a.real(f);
+    g.cid = a.id("CID");
+    if (g.cid < 0) throw a.error("CID", "must not be negative");
+    const bool given = std::any_of(g.axes.begin(), g.axes.end(), [](double x) { return x != 0; });
+    if (g.cid == 0 && !given)
+      throw a.error("XL", "IRCS 1 needs the axes: XL YL ZL and XLIP YLIP ZLIP, or a CID");
+  }
+  return g;
+}
+
+/// Card `PID CID NSID PNODE IPRT DRFLAG RRFLAG`, then with _SPC `CMO CON1 CON2`, with _INERTIA
+/// the body's given mass, centre, inertia and velocity (read_given_inertia). One body per card
+/// group; CID, PNODE, DRFLAG and RRFLAG (a local system, a reference node at the mass centre,
+/// released degrees of freedom) are refused; IPRT (output) has no effect.
 void read_constrained_nodal_rigid_body(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef card1[] = {{"PID"},  {"CID"},    {"NSID"},  {"PNODE"},
                                        {"IPRT"}, {"DRFLAG"}, {"RRFLAG"}};
   static constexpr FieldDef spc[] = {{"CMO"}, {"CON1"}, {"CON2"}};
-  if (block.has_option("INERTIA"))
-    throw InputError(block.pos, "",
-                     "unsupported keyword " + block.name + " (given mass and inertia of the body)");
   CardStream cards(block);
   if (block.has_option("TITLE")) cards.next_title();
   while (cards.more()) {
@@ -36,6 +77,7 @@ void read_constrained_nodal_rigid_body(ReadContext& ctx, const Block& block) {
       for (const auto& [f, v] : {std::pair{"CON1", b.con1}, std::pair{"CON2", b.con2}})
         if (v < 0 || v > 7) throw s.error(f, "constraint code must be 0-7, got " + s.text(f));
     }
+    if (block.has_option("INERTIA")) b.inertia = read_given_inertia(cards);
     for (const auto& other : ctx.model.nodal_rigid_bodies)
       if (other.pid == b.pid)
         throw c.error("PID", "nodal rigid body " + std::to_string(b.pid) +
@@ -45,8 +87,8 @@ void read_constrained_nodal_rigid_body(ReadContext& ctx, const Block& block) {
   }
 }
 
-/// _NODE: cards `PID NID`; _SET: cards `PID NSID IFLAG` (IFLAG concerns *PART_INERTIA, which
-/// is not read: the body's mass and inertia always come from all its nodes).
+/// _NODE: cards `PID NID`; _SET: cards `PID NSID IFLAG` (IFLAG 1: the nodes' masses update
+/// the part's *PART_INERTIA; refused where the part has one).
 void read_constrained_extra_nodes(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef node[] = {{"PID"}, {"NID"}};
   static constexpr FieldDef set[] = {{"PID"}, {"NSID"}, {"IFLAG"}};
@@ -57,6 +99,7 @@ void read_constrained_extra_nodes(ReadContext& ctx, const Block& block) {
     e.pid = c.positive_id("PID");
     e.target = c.positive_id(is_set ? "NSID" : "NID");
     e.is_set = is_set;
+    if (is_set) e.iflag = c.integer("IFLAG");
     e.pos = c.pos();
     ctx.model.extra_nodes.push_back(std::move(e));
   }
@@ -133,9 +176,8 @@ void read_constrained_generalized_weld(ReadContext& ctx, const Block& block) {
   }
 }
 
-/// Cards `PIDL PIDC IFLAG`: rigid part PIDC joins the body of rigid part PIDL. IFLAG 1 (update
-/// the lead's inertia from *PART_INERTIA) has no meaning here: the body's mass and inertia
-/// always come from all its nodes.
+/// Cards `PIDL PIDC IFLAG`: rigid part PIDC joins the body of rigid part PIDL. IFLAG 1 (PIDC's
+/// mass updates PIDL's *PART_INERTIA) is refused where PIDL has one.
 void read_constrained_rigid_bodies(ReadContext& ctx, const Block& block) {
   static constexpr FieldDef layout[] = {{"PIDL"}, {"PIDC"}, {"IFLAG"}};
   for (CardStream cards(block); cards.more();) {
@@ -144,7 +186,7 @@ void read_constrained_rigid_bodies(ReadContext& ctx, const Block& block) {
     r.pidl = c.positive_id("PIDL");
     r.pidc = c.positive_id("PIDC");
     if (r.pidl == r.pidc) throw c.error("PIDC", "a rigid body cannot be merged with itself");
-    c.integer("IFLAG");
+    r.iflag = c.integer("IFLAG");
     r.pos = c.pos();
     ctx.model.rigid_body_merges.push_back(std::move(r));
   }

@@ -111,7 +111,10 @@ void read_initial_velocity(ReadContext& ctx, const Block& block) {
   iv.exempt_nodeset = c.id("NSIDEX");
   c.require_zero("BOXID", "box selection");
   c.require_zero("ICID", "local coordinate system");
-  // IRIGID concerns *PART_INERTIA rigid bodies, which the reader does not accept: no effect.
+  // IRIGID: the *PART_INERTIA bodies whose given velocities this card's replace.
+  iv.irigid = c.id("IRIGID");
+  if (iv.irigid == -1) throw c.unsupported("IRIGID", "-1 (the bodies in a box)");
+  if (iv.irigid < -2) throw c.error("IRIGID", "must be a part set id, 0, -1 or -2");
   iv.pos = c.pos();
   const Card v = cards.next(card2);
   iv.v = read_vector(v, "VX", "VY", "VZ");
@@ -194,6 +197,12 @@ void read_initial_velocity_generation(ReadContext& ctx, const Block& block) {
     else if (iv.omega != 0)
       throw a.error("NX", "rotation axis (NX, NY, NZ) is zero");
     // PHASE 1 (after dynamic relaxation) equals 0 here: there is no dynamic relaxation.
+    iv.irigid = a.integer("IRIGID");
+    if (iv.irigid != 0 && iv.irigid != 1)
+      throw a.error("IRIGID", "must be 0 or 1 (the velocity replaces *PART_INERTIA's), got '" +
+                                  a.text("IRIGID") + "'");
+    if (iv.irigid == 1 && iv.target == Target::NodeSet)
+      throw a.error("IRIGID", "1 applies to parts (STYP 1 or 2), not to a node set");
     ctx.model.initial_velocities.push_back(std::move(iv));
   }
 }

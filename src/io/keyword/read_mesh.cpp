@@ -249,6 +249,9 @@ void read_part(ReadContext& ctx, const Block& block) {
       k.require_zero("CPARM8", "beam contact option of the part");
       for (const std::string_view f : {"FS", "FD", "DC", "VC"}) k.real(f); // checked numbers
     }
+    // The rigid body's mass, centre, inertia and initial velocity (a *MAT_RIGID part: checked
+    // by validate_model).
+    if (block.has_option("INERTIA")) p.inertia = read_given_inertia(cards);
     insert_unique(ctx.model.parts, p.id, std::move(p), c, "PID", "part");
   }
 }

@@ -38,7 +38,7 @@ constexpr KeywordEntry keyword_table[] = {
     {"*TITLE", "", read_title},
     {"*NODE", "", read_node},
     {"*ELEMENT_SOLID", "", read_element_solid},
-    {"*PART", "CONTACT", read_part},
+    {"*PART", "CONTACT INERTIA", read_part},
     {"*SECTION_SOLID", "TITLE", read_section_solid},
     {"*ELEMENT_SHELL", "THICKNESS", read_element_shell},
     {"*SECTION_SHELL", "TITLE", read_section_shell},

@@ -283,6 +283,12 @@ private:
                          "part " + std::to_string(id) + ": *MAT_SPOTWELD (material " +
                              std::to_string(p.mid) +
                              ") is supported on beams only (solid spot welds are not)");
+      if (p.inertia && mat.kind != model::MaterialKind::Rigid)
+        throw InputError(p.inertia->pos, "TM of *PART_INERTIA",
+                         "part " + std::to_string(id) +
+                             ": a given mass and inertia need a rigid "
+                             "part (*MAT_RIGID), material " +
+                             std::to_string(p.mid) + " is " + mat.keyword);
       if (p.hgid != 0 && !m_.hourglass.contains(p.hgid))
         throw InputError(p.pos, "HGID of *PART",
                          "part " + std::to_string(id) + ": undefined hourglass " +
