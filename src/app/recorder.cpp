@@ -24,6 +24,7 @@ OutputIntervals OutputIntervals::from(const model::Model& m) {
   o.rwforc = m.database.rwforc_dt > 0 ? m.database.rwforc_dt : o.glstat;
   o.rcforc = m.database.rcforc_dt > 0 ? m.database.rcforc_dt : o.glstat;
   o.sleout = m.database.sleout_dt > 0 ? m.database.sleout_dt : o.glstat;
+  o.elout = m.database.elout_dt > 0 ? m.database.elout_dt : o.glstat;
   return o;
 }
 
@@ -32,7 +33,8 @@ void warn_intervals_below_step(std::FILE* out, const model::Model& m, double dt)
   const std::pair<const char*, double> given[] = {
       {"*DATABASE_BINARY_D3PLOT", db.d3plot_dt}, {"*DATABASE_GLSTAT", db.glstat_dt},
       {"*DATABASE_NODOUT", db.nodout_dt},        {"*DATABASE_RWFORC", db.rwforc_dt},
-      {"*DATABASE_RCFORC", db.rcforc_dt},        {"*DATABASE_SLEOUT", db.sleout_dt}};
+      {"*DATABASE_RCFORC", db.rcforc_dt},        {"*DATABASE_SLEOUT", db.sleout_dt},
+      {"*DATABASE_ELOUT", db.elout_dt}};
   for (const auto& [keyword, interval] : given)
     if (interval > 0.0 && interval < dt)
       fmt::print(out, "warning: {} DT {:g} is below the time step {:g}: written once per cycle\n",
@@ -159,11 +161,11 @@ namespace {
 
 /// The recorder's part of a restart dump.
 struct Checkpoint {
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;
   std::int32_t frames = 0;
   double last_frame_time = -1.0;
-  std::array<double, 6> intervals{};
-  std::array<std::uint64_t, 5> history_bytes{}; ///< 0: the history is not written
+  std::array<double, 7> intervals{};
+  std::array<std::uint64_t, 6> history_bytes{}; ///< 0: the history is not written
 };
 
 std::vector<char> to_bytes(const Checkpoint& c, const std::vector<double>& frame_times) {
@@ -198,10 +200,11 @@ Checkpoint from_bytes(const std::vector<char>& b, std::vector<double>& frame_tim
 Recorder::Recorder(const model::Model& m, solver::Solver& s, const std::filesystem::path& outdir,
                    bool double_precision, const std::vector<char>* resume)
     : solver_(s), files_(outdir), intervals_(OutputIntervals::from(m)) {
-  Schedule* schedules[] = {&d3plot_,       &glstat_sched_, &nodout_sched_,
-                           &rwforc_sched_, &rcforc_sched_, &sleout_sched_};
+  Schedule* schedules[] = {&d3plot_,       &glstat_sched_, &nodout_sched_, &rwforc_sched_,
+                           &rcforc_sched_, &sleout_sched_, &elout_sched_};
   const double intervals[] = {intervals_.d3plot, intervals_.glstat, intervals_.nodout,
-                              intervals_.rwforc, intervals_.rcforc, intervals_.sleout};
+                              intervals_.rwforc, intervals_.rcforc, intervals_.sleout,
+                              intervals_.elout};
   auto& next = s.mutable_state().output_next;
   if (next.size() != std::size(schedules)) next.assign(std::size(schedules), 0.0);
   std::optional<Checkpoint> cp;
@@ -288,6 +291,10 @@ Recorder::Recorder(const model::Model& m, solver::Solver& s, const std::filesyst
         4, "sleout.csv",
         std::vector<std::string>{"time", "interface", "stored", "friction", "damping", "released"});
   }
+  if (!s.setup().history_beams.empty())
+    elout_ = history(5, "elout.csv",
+                     std::vector<std::string>{"time", "beam", "axial_force", "shear_force_s",
+                                              "shear_force_t", "torque", "moment_s", "moment_t"});
 }
 
 std::unique_ptr<io::ExodusWriter> Recorder::open_exodus(const std::string& path,
@@ -297,16 +304,31 @@ std::unique_ptr<io::ExodusWriter> Recorder::open_exodus(const std::string& path,
                                             element_variables(solver_.mesh()), format);
 }
 
-std::array<std::unique_ptr<io::CsvWriter>*, 5> Recorder::histories() {
-  return {&glstat_, &nodout_, &rwforc_, &rcforc_, &sleout_};
+std::array<std::unique_ptr<io::CsvWriter>*, 6> Recorder::histories() {
+  return {&glstat_, &nodout_, &rwforc_, &rcforc_, &sleout_, &elout_};
+}
+
+void Recorder::write_elout(const solver::Solver& s) {
+  // The resultants of each history beam in its axes (r, s, t), the moments at its middle.
+  const auto& n = s.state().nodes;
+  for (const auto& [bi, e] : s.setup().history_beams) {
+    const auto& blk = s.mesh().blocks[bi];
+    const auto nodes = blk.nodes(e);
+    const double l = std::hypot(n.x[nodes[1]] - n.x[nodes[0]], n.y[nodes[1]] - n.y[nodes[0]],
+                                n.z[nodes[1]] - n.z[nodes[0]]);
+    const auto r = element::beam_resultants(blk.beam, s.state().blocks[bi], e, l);
+    const double row[] = {
+        s.state().time, static_cast<double>(blk.element_id[e]), r[0], r[1], r[2], r[3], r[4], r[5]};
+    elout_->write_row(row);
+  }
 }
 
 std::vector<char> Recorder::checkpoint() {
   Checkpoint c;
   c.frames = exodus_ ? exodus_->steps() : 0;
   c.last_frame_time = last_frame_time_;
-  c.intervals = {intervals_.d3plot, intervals_.glstat, intervals_.nodout,
-                 intervals_.rwforc, intervals_.rcforc, intervals_.sleout};
+  c.intervals = {intervals_.d3plot, intervals_.glstat, intervals_.nodout, intervals_.rwforc,
+                 intervals_.rcforc, intervals_.sleout, intervals_.elout};
   const auto h = histories();
   for (std::size_t k = 0; k < h.size(); ++k)
     if (*h[k]) {
@@ -342,6 +364,7 @@ void Recorder::observe(const solver::Solver& s, bool last) {
     }
   }
   write_contacts(s, last);
+  if (elout_ && due(elout_sched_, t, last)) write_elout(s);
 }
 
 void Recorder::write_contacts(const solver::Solver& s, bool last) {

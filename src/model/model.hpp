@@ -604,7 +604,7 @@ struct ControlUnits {
 /// Output requests (0 = not requested).
 struct Database {
   double glstat_dt = 0, nodout_dt = 0, rwforc_dt = 0, d3plot_dt = 0;
-  double rcforc_dt = 0, sleout_dt = 0;
+  double rcforc_dt = 0, sleout_dt = 0, elout_dt = 0;
   /// *DATABASE_BINARY_D3DUMP: a restart dump every this many cycles (0: none during the run);
   /// *DATABASE_BINARY_RUNRSF: the running restart file, rewritten every this many cycles.
   std::int64_t d3dump_cycles = 0, runrsf_cycles = 0;
@@ -613,6 +613,9 @@ struct Database {
   /// *DATABASE_HISTORY_NODE_SET: node sets whose nodes go to nodout as well.
   std::vector<Id> history_node_sets;
   std::vector<SourcePos> history_set_pos;
+  /// *DATABASE_HISTORY_BEAM (_ID) and _SET: beams (beam sets) whose resultants go to elout.
+  std::vector<Id> history_beams, history_beam_sets;
+  std::vector<SourcePos> history_beam_pos, history_beam_set_pos;
 };
 
 /// Everything a deck defines.

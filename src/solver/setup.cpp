@@ -1825,6 +1825,34 @@ Setup build_setup(const model::Model& model) {
   for (std::size_t k = 0; k < model.database.history_nodes.size(); ++k)
     s.history_nodes.push_back(
         node_of(s, model.database.history_nodes[k], model.database.history_pos[k], "NID"));
+  {
+    // Beams of *DATABASE_HISTORY_BEAM (_SET), in the order given, each once.
+    const auto& db = model.database;
+    std::map<model::Id, std::pair<std::size_t, std::size_t>> beam_at;
+    if (!db.history_beams.empty() || !db.history_beam_sets.empty())
+      for (std::size_t bi = 0; bi < mesh.blocks.size(); ++bi)
+        if (element::is_beam(mesh.blocks[bi].type))
+          for (std::size_t e = 0; e < mesh.blocks[bi].size(); ++e)
+            beam_at[mesh.blocks[bi].element_id[e]] = {bi, e};
+    auto add = [&](model::Id id, const SourcePos& pos, const char* field) {
+      const auto it = beam_at.find(id);
+      if (it == beam_at.end())
+        throw InputError(pos, field, "beam " + std::to_string(id) + " is not defined");
+      if (std::find(s.history_beams.begin(), s.history_beams.end(), it->second) ==
+          s.history_beams.end())
+        s.history_beams.push_back(it->second);
+    };
+    for (std::size_t k = 0; k < db.history_beams.size(); ++k)
+      add(db.history_beams[k], db.history_beam_pos[k], "ID");
+    for (std::size_t k = 0; k < db.history_beam_sets.size(); ++k) {
+      const auto set = model.beam_sets.find(db.history_beam_sets[k]);
+      if (set == model.beam_sets.end())
+        throw InputError(db.history_beam_set_pos[k], "ID",
+                         "beam set " + std::to_string(db.history_beam_sets[k]) +
+                             " is not defined (*SET_BEAM)");
+      for (const model::Id id : set->second.elements) add(id, db.history_beam_set_pos[k], "ID");
+    }
+  }
   for (std::size_t k = 0; k < model.database.history_node_sets.size(); ++k)
     for (const Index i : node_set(model, s, model.database.history_node_sets[k],
                                   model.database.history_set_pos[k], "ID1"))

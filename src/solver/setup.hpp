@@ -159,6 +159,8 @@ struct Setup {
   /// *ELEMENT_MASS: (node, mass) added to the node's lumped mass.
   std::vector<std::pair<Index, double>> point_masses;
   std::vector<Index> history_nodes;
+  /// *DATABASE_HISTORY_BEAM: (block, element) of each beam whose resultants go to elout.
+  std::vector<std::pair<std::size_t, std::size_t>> history_beams;
   /// *DAMPING_GLOBAL: D(t) = sf * curve(t) (no curve: sf), per component scale (0-2
   /// translations, 3-5 rotations); sf = 0: none.
   struct Damping {

@@ -2,11 +2,21 @@
 $ A cantilever of 4 Belytschko-Schwer beams along x (part 1) and a truss (part 2), each loaded at
 $ its free end by 1000 N (the beam along z, the truss along x), ramped and damped to rest:
 $ results.e must give the beam's shear force 1000, its moment 1000 (L - x) at each element's
-$ middle, the truss's axial force 1000 and its stress 1000 / A along x.
+$ middle, the truss's axial force 1000 and its stress 1000 / A along x; elout.csv the same
+$ resultants of the history beams 1, 3 (a set) and 5 at each output time.
 *CONTROL_TERMINATION
 0.25,0
 *DATABASE_BINARY_D3PLOT
 0.05
+*DATABASE_ELOUT
+0.01
+*DATABASE_HISTORY_BEAM
+1,5
+*DATABASE_HISTORY_BEAM_SET
+7
+*SET_BEAM
+7
+3
 *PART
 cantilever
 1,1,1

@@ -1,10 +1,14 @@
 """Checks the beam variables of results.e written for beam_results.k (see the deck): at the last
 frame the cantilever's shear_force_t is the tip load, its moment_s at each element's middle is
 the load times the lever arm, and the truss's axial_force and stress_xx are the load and the load
-over its area, each within 1 %.
+over its area, each within 1 %; and that elout.csv beside it has the same resultants of the
+history beams 1, 5 and 3 (in that order) at each of its 26 times, the last ones equal to
+results.e's to 1e-6 (results.e holds single precision).
 
 usage: beam_results.py RESULTS.e
 """
+import csv
+import os
 import sys
 
 import netCDF4
@@ -34,6 +38,24 @@ def main(path):
     near(var("stress_xx", 2)[0], P / A_TRUSS, "stress of the truss")
     print(f"{path}: beam shear {abs(shear[0]):.6g}, moments {[round(abs(m), 3) for m in moment]}, "
           f"truss axial force {var('axial_force', 2)[0]:.6g}")
+
+    with open(os.path.join(os.path.dirname(path), "elout.csv")) as f:
+        rows = list(csv.DictReader(f))
+    times = sorted({float(r["time"]) for r in rows})
+    assert len(times) == 26 and abs(times[-1] - 0.25) < 1e-12, times
+    last = [r for r in rows if float(r["time"]) == times[-1]]
+    assert [int(float(r["beam"])) for r in last] == [1, 5, 3], last
+    expected = {1: ("shear_force_t", shear[0], "moment_s", moment[0]),
+                3: ("shear_force_t", shear[2], "moment_s", moment[2]),
+                5: ("axial_force", var("axial_force", 2)[0], None, None)}
+    for r in last:
+        name, value, mname, mvalue = expected[int(float(r["beam"]))]
+        assert abs(float(r[name]) - value) <= 1e-6 * abs(value), (r, name, value)
+        if mname:
+            assert abs(float(r[mname]) - mvalue) <= 1e-6 * abs(mvalue), (r, mname, mvalue)
+    near(abs(float(last[0]["moment_s"])), P * (L - 0.125), "elout moment of beam 1")
+    print(f"elout.csv: {len(rows)} rows, beam 1 moment {float(last[0]['moment_s']):.6g}, "
+          f"truss axial force {float(last[1]['axial_force']):.6g}")
 
 
 if __name__ == "__main__":

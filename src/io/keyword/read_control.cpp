@@ -395,8 +395,8 @@ void read_control_contact(ReadContext& ctx, const Block& block) {
 
 /// The common ASCII database card: DT (0 = no output).
 void read_database_ascii(ReadContext& ctx, const Block& block) {
-  static constexpr FieldDef layout[] = {{"DT"},    {"BINARY"},  {"LCUR"},
-                                        {"IOOPT"}, {"OPTION1"}, {"OPTION2"}};
+  static constexpr FieldDef layout[] = {{"DT"},      {"BINARY"},  {"LCUR"},    {"IOOPT"},
+                                        {"OPTION1"}, {"OPTION2"}, {"OPTION3"}, {"OPTION4"}};
   CardStream cards(block);
   const Card c = cards.next(layout);
   c.require_zero("LCUR", "output interval curve");
@@ -405,9 +405,34 @@ void read_database_ascii(ReadContext& ctx, const Block& block) {
                : block.base == "*DATABASE_NODOUT" ? db.nodout_dt
                : block.base == "*DATABASE_RCFORC" ? db.rcforc_dt
                : block.base == "*DATABASE_SLEOUT" ? db.sleout_dt
+               : block.base == "*DATABASE_ELOUT"  ? db.elout_dt
                                                   : db.rwforc_dt;
   dt = c.real("DT");
   cards.expect_end();
+}
+
+/// *DATABASE_HISTORY_BEAM: beam ids (8 per card); _ID: `ID HEADING` cards; _SET: beam set ids
+/// (8 per card).
+void read_database_history_beam(ReadContext& ctx, const Block& block) {
+  static constexpr FieldDef layout[] = {{"ID1"}, {"ID2"}, {"ID3"}, {"ID4"},
+                                        {"ID5"}, {"ID6"}, {"ID7"}, {"ID8"}};
+  static constexpr FieldDef with_heading[] = {{"ID"}, {"HEADING", 70}};
+  model::Database& db = ctx.model.database;
+  const bool sets = block.base == "*DATABASE_HISTORY_BEAM_SET";
+  const bool headed = block.has_option("ID");
+  for (CardStream cards(block); cards.more();) {
+    const Card c = cards.next(headed ? Layout(with_heading) : Layout(layout));
+    for (const std::string_view f :
+         headed ? std::vector<std::string_view>{"ID"}
+                : std::vector<std::string_view>{"ID1", "ID2", "ID3", "ID4", "ID5", "ID6", "ID7",
+                                                "ID8"}) {
+      const Id id = c.id(f);
+      if (id < 0) throw c.error(f, "id must be positive, got '" + c.text(f) + "'");
+      if (id == 0) continue;
+      (sets ? db.history_beam_sets : db.history_beams).push_back(id);
+      (sets ? db.history_beam_set_pos : db.history_beam_pos).push_back(c.pos());
+    }
+  }
 }
 
 /// *DATABASE_HISTORY_NODE: node ids; _SET: node set ids (8 per card).
