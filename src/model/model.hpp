@@ -533,6 +533,16 @@ struct ContactInterface {
   /// too (where both carry rotations).
   bool tie_rotations = false;
   double tie_tolerance = 0; ///< |SST| or |MST| given negative; 0: the built-in rule
+  /// Tiebreaks (Tie::Offset until failure, then a contact of the same surfaces):
+  /// *CONTACT_AUTOMATIC_SURFACE_TO_SURFACE_TIEBREAK OPTION 2, stresses (NFLS, SFLS, exponents
+  /// 2); *CONTACT_TIEBREAK_NODES_TO_SURFACE, forces (NFLF, SFLF, NEN, MES). A term whose
+  /// strength is 0 is left out.
+  struct Tiebreak {
+    enum class Kind { None, Stress, Force };
+    Kind kind = Kind::None;
+    double normal = 0, shear = 0, n_exp = 2, s_exp = 2;
+  };
+  Tiebreak tiebreak;
   SourcePos pos;
 };
 

@@ -155,6 +155,10 @@ Solver::Solver(Setup problem, RunOptions options)
   }
   state_.wall_forces.assign(walls_.size(), Vec3{});
   const contact::MovablePositions ref{n.x, n.y, n.z};
+  std::vector<char> tiebreak_node(nn, 0);
+  for (const auto& t : setup_.ties)
+    if (t.tiebreak.kind != model::ContactInterface::Tiebreak::Kind::None)
+      for (const auto& tn : t.nodes) tiebreak_node[tn.slave] = 1;
   for (const auto& cs : setup_.contacts) {
     Interface c;
     c.id = cs.id;
@@ -177,8 +181,11 @@ Solver::Solver(Setup problem, RunOptions options)
       // An eroding surface holds every face of its solids: those inside are out until the
       // element across them erodes.
       if (!side.segment_partner.empty()) remove_failed_segments(side, sides.back());
+      // Nodes of a tiebreak stay where their tie holds them.
       const auto ip = c.sides.back().check_initial(
-          sides.back(), ref, [&](std::int32_t i) { return rigid_node_[i] == 0; }, cs.keep_initial);
+          sides.back(), ref,
+          [&](std::int32_t i) { return rigid_node_[i] == 0 && !tiebreak_node[i]; },
+          cs.keep_initial);
       c.initial.count += ip.count;
       c.initial.moved += ip.moved;
       c.initial.kept += ip.kept;
@@ -191,6 +198,15 @@ Solver::Solver(Setup problem, RunOptions options)
     state_.contacts.push_back(std::move(sides));
   }
   state_.contact_forces.assign(contacts_.size(), Vec3{});
+  // Tiebreaks: their tied nodes join their contacts when their ties fail.
+  for (const auto& t : setup_.ties) {
+    const bool tb = t.tiebreak.kind != model::ContactInterface::Tiebreak::Kind::None;
+    state_.tie_failed.emplace_back(tb ? t.nodes.size() : 0, 0);
+    if (!tb) continue;
+    auto& st = state_.contacts.at(t.contact).at(0);
+    st.removed_slave.resize(setup_.contacts[t.contact].sides[0].slaves.size(), 0);
+    for (const auto slot : t.contact_slot) st.removed_slave[slot] = 1;
+  }
   // Nodes moved out of initial penetrations start there: the reference follows.
   setup_.mesh.x0 = n.x;
   setup_.mesh.y0 = n.y;
@@ -215,6 +231,9 @@ void Solver::restore(State s) {
          s.blocks[b].thickness.size() == state_.blocks[b].thickness.size();
   for (std::size_t k = 0; ok && k < s.walls.size(); ++k)
     ok = s.walls[k].pairs.size() == state_.walls[k].pairs.size();
+  ok = ok && s.tie_failed.size() == state_.tie_failed.size();
+  for (std::size_t k = 0; ok && k < s.tie_failed.size(); ++k)
+    ok = s.tie_failed[k].size() == state_.tie_failed[k].size();
   for (std::size_t c = 0; ok && c < s.contacts.size(); ++c) {
     ok = s.contacts[c].size() == state_.contacts[c].size();
     for (std::size_t k = 0; ok && k < s.contacts[c].size(); ++k)
@@ -843,7 +862,7 @@ void Solver::compute_contact_forces() {
     }
     state_.contact_forces[c] = force;
   }
-  if (penalty_ties_) en.contact += apply_penalty_ties();
+  if (penalty_ties_) en.contact += apply_penalty_ties() + state_.tie_released;
   if (!setup_.joints.empty()) en.contact += apply_joints();
 }
 

@@ -137,11 +137,21 @@ double RigidBody::kick(State& st, NodalState& n, double h, double t_target, doub
   omega = solve(inertia, st.l);
   const Vec3 w_kicked = omega;
   if (damped) {
-    // Mass-proportional damping of the body's motion, implicit over h: v / (1 + D h).
+    // Mass-proportional damping of the body's motion, implicit over h: v / (1 + D h), on the
+    // components no constraint or prescribed motion sets below (a held body's free update is
+    // no motion to damp).
+    std::array<bool, 6> set = fixed;
+    for (const auto& pm : motions) {
+      if (t_target < pm.birth || t_target > pm.death) continue;
+      if (pm.dof >= RigidMotion::along_vector)
+        for (int d = 0; d < 3; ++d) set[(pm.dof == RigidMotion::about_vector ? 3 : 0) + d] = true;
+      else
+        set[pm.dof] = true;
+    }
     const double e0 = 0.5 * mass * dot(v, v) + 0.5 * dot(omega, matvec(inertia, omega));
     for (int d = 0; d < 3; ++d) {
-      v[d] /= 1.0 + damping[d] * h;
-      omega[d] /= 1.0 + damping[3 + d] * h;
+      if (!set[d]) v[d] /= 1.0 + damping[d] * h;
+      if (!set[3 + d]) omega[d] /= 1.0 + damping[3 + d] * h;
     }
     *damped += e0 - (0.5 * mass * dot(v, v) + 0.5 * dot(omega, matvec(inertia, omega)));
   }

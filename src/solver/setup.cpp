@@ -1732,7 +1732,46 @@ Setup build_setup(const model::Model& model) {
       const ContactSide b = surface(ci.msid, ci.mstyp, ci.sfm, "MSID");
       s.ties.push_back(
           build_tie(ci, a, b, mesh, rigid_of, shell_half, tied_slaves, s.rigid_bodies));
-      continue;
+      if (ci.tiebreak.kind == model::ContactInterface::Tiebreak::Kind::None) continue;
+      // A tiebreak: its tied nodes join the contact below (its first side's slaves are a's)
+      // once their ties fail. Each one's area is its share of a's segments around it, as
+      // seen along the normal of the segment it is tied to (the faces that do not face it,
+      // the sides of a block say, take none).
+      TieSetup& t = s.ties.back();
+      t.tiebreak = ci.tiebreak;
+      t.contact = s.contacts.size();
+      std::vector<std::int32_t> slot_of(mesh.num_nodes(), -1), tied_of(mesh.num_nodes(), -1);
+      for (std::size_t k = 0; k < a.slaves.size(); ++k)
+        slot_of[a.slaves[k]] = static_cast<std::int32_t>(k);
+      auto points = [&](const contact::Segment& seg) {
+        contact::SegmentPoints p;
+        for (int k = 0; k < 4; ++k)
+          p[k] = {mesh.x0[seg.n[k]], mesh.y0[seg.n[k]], mesh.z0[seg.n[k]]};
+        return p;
+      };
+      std::vector<Vec3> facing(t.nodes.size());
+      for (std::size_t k = 0; k < t.nodes.size(); ++k) {
+        tied_of[t.nodes[k].slave] = static_cast<std::int32_t>(k);
+        facing[k] = contact::segment_normal(points(b.segments[t.nodes[k].segment]));
+      }
+      t.area.assign(t.nodes.size(), 0.0);
+      for (const auto& seg : a.segments) {
+        double da;
+        const Vec3 na = contact::segment_normal(points(seg), &da);
+        const bool tri = seg.n[2] == seg.n[3];
+        for (int c = 0; c < (tri ? 3 : 4); ++c)
+          if (const auto k = tied_of[seg.n[c]]; k >= 0)
+            t.area[k] += da / (tri ? 3.0 : 4.0) * std::abs(dot(na, facing[k]));
+      }
+      for (std::size_t k = 0; k < t.nodes.size(); ++k) {
+        t.contact_slot.push_back(slot_of[t.nodes[k].slave]);
+        if (ci.tiebreak.kind == model::ContactInterface::Tiebreak::Kind::Stress &&
+            !(t.area[k] > 0.0))
+          throw InputError(ci.pos, "SSID",
+                           "node " + std::to_string(mesh.node_id[t.nodes[k].slave]) +
+                               " of the tiebreak's SURFA has no area facing SURFB (a failure "
+                               "stress needs SURFA's segments)");
+      }
     }
     if (ci.kind == Kind::SingleSurface) {
       cs.sides.push_back(std::move(a));

@@ -119,6 +119,13 @@ struct TieSetup {
   std::vector<std::int32_t> untied; ///< slave nodes farther than the tolerance, left free
   std::vector<double> untied_distance;
   double tolerance = 0; ///< the tolerance given (|SST|), or the largest of the built-in rule
+  /// Tiebreaks: the failure law; the contact (index in Setup::contacts) that takes each tied
+  /// node once its tie has failed, and the node's place among the slaves of its first side;
+  /// each tied node's share of its surface's area (Stress).
+  model::ContactInterface::Tiebreak tiebreak;
+  std::size_t contact = 0;
+  std::vector<std::int32_t> contact_slot;
+  std::vector<double> area;
 };
 
 /// A penalty joint: node pairs held together (cylindrical: across the axis only).

@@ -103,7 +103,7 @@ double kinetic_energy(const NodalState& n) {
 
 namespace {
 
-constexpr std::string_view kMagic = "crumple state 3";
+constexpr std::string_view kMagic = "crumple state 4";
 
 class Writer {
 public:
@@ -250,6 +250,9 @@ std::vector<char> serialize(const State& s, const StateIds& ids) {
     }
   }
   w.vec(s.contact_forces);
+  w.pod(static_cast<std::uint64_t>(s.tie_failed.size()));
+  for (const auto& f : s.tie_failed) w.vec(f);
+  w.pod(s.tie_released);
   w.pod(s.energy);
   w.vec(s.output_next);
   return std::move(w.bytes);
@@ -329,6 +332,10 @@ State deserialize(const std::vector<char>& bytes, const StateIds& ids) {
     }
   }
   s.contact_forces = r.vec<Vec3>();
+  const auto ties = r.pod<std::uint64_t>();
+  if (ties > bytes.size()) Reader::fail(); // each tie takes at least its 8-byte size
+  for (std::uint64_t k = 0; k < ties; ++k) s.tie_failed.push_back(r.vec<char>());
+  s.tie_released = r.pod<double>();
   s.energy = r.pod<Energies>();
   s.output_next = r.vec<double>();
   if (!r.at_end()) Reader::fail();

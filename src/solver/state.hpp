@@ -114,6 +114,10 @@ struct State {
   /// Per contact interface, its one or two sides.
   std::vector<std::vector<contact::NodeToSurface::State>> contacts;
   std::vector<Vec3> contact_forces; ///< resultant on each interface's side A, last evaluation
+  /// Per tie (Setup::ties), per tied node: 1 once a tiebreak's tie has failed (empty for other
+  /// ties); the penalty energy the failed ties held when they let go.
+  std::vector<std::vector<char>> tie_failed;
+  double tie_released = 0.0;
   Energies energy;
   /// Next output time of each output schedule (the recorder's, in its order).
   std::vector<double> output_next;

@@ -11,6 +11,7 @@
 #include "solver/explicit_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace crumple::solver {
 namespace {
@@ -177,9 +178,14 @@ void Solver::move_tied_slaves() {
 double Solver::apply_penalty_ties() {
   auto& n = state_.nodes;
   double stored = 0.0;
-  for (const auto& t : setup_.ties) {
+  using TB = model::ContactInterface::Tiebreak;
+  for (std::size_t ti = 0; ti < setup_.ties.size(); ++ti) {
+    const auto& t = setup_.ties[ti];
     if (constraint(t)) continue;
+    const TB& tb = t.tiebreak;
+    auto& failed = state_.tie_failed[ti];
     for (std::size_t k = 0; k < t.nodes.size(); ++k) {
+      if (!failed.empty() && failed[k]) continue;
       const auto& tn = t.nodes[k];
       std::array<Vec3, 4> p;
       Vec3 xm{};
@@ -187,9 +193,27 @@ double Solver::apply_penalty_ties() {
         p[c] = at(n.x, n.y, n.z, tn.master[c]);
         xm = xm + tn.weight[c] * p[c];
       }
-      const Vec3 d =
-          at(n.x, n.y, n.z, tn.slave) - xm - tn.gap * contact::segment_normal_at(p, tn.xi, tn.eta);
+      const Vec3 normal = contact::segment_normal_at(p, tn.xi, tn.eta);
+      const Vec3 d = at(n.x, n.y, n.z, tn.slave) - xm - tn.gap * normal;
       const double kk = t.stiffness[k];
+      if (tb.kind != TB::Kind::None) {
+        // The tie's force split into its opening along the segment's normal (towards the side
+        // the node started on; the normal's side at no gap) and across it.
+        const double dn = dot(d, normal);
+        const double open = tn.gap < 0.0 ? -dn : dn;
+        const double fn = kk * std::max(open, 0.0), fs = kk * norm(d - dn * normal);
+        const double a = tb.kind == TB::Kind::Stress ? t.area[k] : 1.0;
+        double g = 0.0;
+        if (tb.normal > 0.0) g += std::pow(fn / (a * tb.normal), tb.n_exp);
+        if (tb.shear > 0.0) g += std::pow(fs / (a * tb.shear), tb.s_exp);
+        if (g >= 1.0) {
+          // It lets go: its spring's energy is spent, and the node takes part in the contact.
+          failed[k] = 1;
+          state_.tie_released += 0.5 * kk * dot(d, d);
+          state_.contacts[t.contact][0].removed_slave[t.contact_slot[k]] = 0;
+          continue;
+        }
+      }
       const Vec3 f = -kk * d;
       stored += 0.5 * kk * dot(d, d);
       n.fcx[tn.slave] += f[0];

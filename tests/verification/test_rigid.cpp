@@ -521,3 +521,18 @@ TEST(Joint, RevoluteHingeMakesAPendulum) {
                 measured / period, worst_gap, s.state().energy.ratio());
   }
 }
+
+TEST(RigidBody, HeldBodyTakesNoDampingEnergy) {
+  // *DAMPING_GLOBAL damps a rigid body's free motion only: a body held in every component by
+  // CON1/CON2 under a load has no motion to damp (its free update h F / M is undone by the
+  // constraint), so the damping energy stays 0 and the load does no work.
+  std::string d = two_bars("*DAMPING_GLOBAL\n0,1e4\n*LOAD_NODE_POINT\n13,3,1,1000.0\n"
+                           "*DEFINE_CURVE\n1\n0,1\n1,1\n*MAT_RIGID\n2,7.85e-9,2.0e5,0.3\n1,7,7\n");
+  const std::string part_a = "*PART\nA\n1,1,1";
+  d.replace(d.find(part_a), part_a.size(), "*PART\nA\n1,1,2");
+  solver::Solver s(io::read_deck_string(d, "held.k"), {});
+  ASSERT_EQ(s.run([](const solver::Solver&, bool) {}), solver::Termination::Normal)
+      << s.error_message();
+  EXPECT_EQ(s.state().energy.damping, 0.0);
+  EXPECT_EQ(s.state().energy.external_work, 0.0);
+}

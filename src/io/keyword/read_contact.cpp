@@ -89,6 +89,13 @@ void read_contact_automatic(ReadContext& ctx, const Block& block) {
   model::ContactInterface ci;
   ci.eroding = block.base.starts_with("*CONTACT_ERODING_");
   const bool spotweld = block.base == "*CONTACT_SPOTWELD";
+  // Tiebreaks: a penalty tie (the gap kept) that fails, then a contact of the same surfaces.
+  const bool tiebreak =
+      block.base.ends_with("_TIEBREAK") || block.base.starts_with("*CONTACT_TIEBREAK_");
+  const std::string base = tiebreak && block.base.ends_with("_TIEBREAK")
+                               ? block.base.substr(0, block.base.size() - 9)
+                               : block.base;
+  if (tiebreak) ci.tie = Tie::Offset;
   if (block.base.starts_with("*CONTACT_TIED_") || spotweld) {
     if (block.has_option("BEAM"))
       throw InputError(block.pos, "",
@@ -108,11 +115,11 @@ void read_contact_automatic(ReadContext& ctx, const Block& block) {
   const bool tied = ci.tie != Tie::None;
   // Eroding contacts are automatic ones (both faces of shells, thickness always taken).
   ci.automatic = block.base.starts_with("*CONTACT_AUTOMATIC_") || ci.eroding;
-  ci.kind = block.base.ends_with("_NODES_TO_SURFACE") || spotweld ||
-                    block.base.ends_with("_SHELL_EDGE_TO_SURFACE")
-                ? Kind::NodesToSurface
-            : block.base.ends_with("_SURFACE_TO_SURFACE") ? Kind::SurfaceToSurface
-                                                          : Kind::SingleSurface;
+  ci.kind =
+      base.ends_with("_NODES_TO_SURFACE") || spotweld || base.ends_with("_SHELL_EDGE_TO_SURFACE")
+          ? Kind::NodesToSurface
+      : base.ends_with("_SURFACE_TO_SURFACE") ? Kind::SurfaceToSurface
+                                              : Kind::SingleSurface;
   const bool single = ci.kind == Kind::SingleSurface;
   CardStream cards(block);
   ci.id = ++ctx.contacts_read;
@@ -199,6 +206,51 @@ void read_contact_automatic(ReadContext& ctx, const Block& block) {
     ci.sfmt = scale(*c3, "SFMT", 1.0);
     ci.fsf = scale(*c3, "FSF", 1.0);
     ci.vsf = scale(*c3, "VSF", 1.0);
+  }
+
+  if (tiebreak) {
+    // The tiebreak's own card, after card 3.
+    static constexpr FieldDef automatic[] = {{"OPTION"}, {"NFLS"},   {"SFLS"},  {"PARAM"},
+                                             {"ERATEN"}, {"ERATES"}, {"CT2CN"}, {"CN"}};
+    static constexpr FieldDef forces[] = {{"NFLF"}, {"SFLF"}, {"NEN"}, {"MES"}};
+    using TB = model::ContactInterface::Tiebreak;
+    auto strength = [](const Card& k, const char* f) {
+      const double v = k.real(f);
+      if (v < 0.0) throw k.unsupported(f, k.text(f) + " (a failure stress or force from a curve)");
+      return v;
+    };
+    if (ci.automatic) {
+      const Card k = cards.next(automatic);
+      const int option = k.integer("OPTION");
+      if (option != 2)
+        throw k.unsupported("OPTION",
+                            (k.blank("OPTION") ? std::string("blank") : k.text("OPTION")) +
+                                " (only OPTION 2 is supported: nodes initially in "
+                                "contact tied until (max(sigma_n, 0) / NFLS)^2 + "
+                                "(sigma_s / SFLS)^2 >= 1, then contact)");
+      ci.tiebreak.kind = TB::Kind::Stress;
+      ci.tiebreak.normal = strength(k, "NFLS");
+      ci.tiebreak.shear = strength(k, "SFLS");
+      if (k.real("PARAM") != 0)
+        throw k.unsupported("PARAM", k.text("PARAM") + " (shell thickness offsets ignored)");
+      // ERATEN, ERATES, CT2CN, CN serve other options (damage, mortar): no effect with 2.
+      for (const char* f : {"ERATEN", "ERATES", "CT2CN", "CN"}) k.real(f);
+      if (!(ci.tiebreak.normal > 0.0) && !(ci.tiebreak.shear > 0.0))
+        throw k.error("NFLS", "NFLS and SFLS are 0: the tie never fails (use *CONTACT_TIED_)");
+    } else {
+      const Card k = cards.next(forces);
+      ci.tiebreak.kind = TB::Kind::Force;
+      ci.tiebreak.normal = strength(k, "NFLF");
+      ci.tiebreak.shear = strength(k, "SFLF");
+      ci.tiebreak.n_exp = k.real("NEN", 2.0);
+      ci.tiebreak.s_exp = k.real("MES", 2.0);
+      if (ci.tiebreak.n_exp == 0) ci.tiebreak.n_exp = 2.0;
+      if (ci.tiebreak.s_exp == 0) ci.tiebreak.s_exp = 2.0;
+      if (!(ci.tiebreak.n_exp > 0.0) || !(ci.tiebreak.s_exp > 0.0))
+        throw k.error(ci.tiebreak.n_exp > 0.0 ? "MES" : "NEN", "an exponent must be positive");
+      if (!(ci.tiebreak.normal > 0.0) && !(ci.tiebreak.shear > 0.0))
+        throw k.error("NFLF", "NFLF and SFLF are 0: the tie never fails (use *CONTACT_TIED_)");
+    }
   }
 
   if (ci.eroding) {

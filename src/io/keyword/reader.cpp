@@ -155,6 +155,8 @@ constexpr KeywordEntry keyword_table[] = {
     {"*CONTACT_TIED_SHELL_EDGE_TO_SURFACE", "BEAM OFFSET CONSTRAINED ID TITLE MPP",
      read_contact_automatic},
     {"*CONTACT_SPOTWELD", "ID TITLE MPP", read_contact_automatic},
+    {"*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE_TIEBREAK", "ID TITLE MPP", read_contact_automatic},
+    {"*CONTACT_TIEBREAK_NODES_TO_SURFACE", "ID TITLE MPP", read_contact_automatic},
     {"*CONTROL_TERMINATION", "", read_control_termination},
     {"*CONTROL_TIMESTEP", "", read_control_timestep},
     {"*CONTROL_HOURGLASS", "", read_control_hourglass},
