@@ -121,11 +121,38 @@ TEST(Tiebreak, TiesLetGoAtTheirStressCriterion) {
       EXPECT_NEAR(b.energy_ratio, 1.0, 0.01) << c.name;
       EXPECT_GT(b.lift, 1e-3) << c.name; // B left A
     } else {
-      // B slides on A once its ties have gone. (Its energy balance while it slides, 1.10, is
-      // not asserted: a known defect of the contact the failed ties join, reported.)
+      // B slides on A once its ties have gone. (Towed at its bottom nodes alone, the one
+      // under-integrated hex shears and rings hard as it slides: its energy balance is that of
+      // the element, checked below with the load on all of B's nodes.)
       EXPECT_GT(b.slide, 1e-3) << c.name;
     }
   }
+}
+
+TEST(Tiebreak, FailedTiesLeaveAContactToSlideOn) {
+  // Ties that let go at once (NFLS, SFLS 1 Pa); a load along x rising to 180 N over 1 ms on
+  // every node of B: B slides on A, frictionless, as on a contact, neither caught nor sinking.
+  std::string extra = "*DEFINE_CURVE\n1\n0,0\n1e-3,180\n1e-2,1800\n";
+  for (int k = 105; k <= 108; ++k) extra += fmt::format("*LOAD_NODE_POINT\n{},1,1,0.125\n", k);
+  std::string d = blocks(tiebreak(1.0, 1.0), {0.5, 0, 0}, 1.5e-3, extra);
+  solver::Solver s(io::read_deck_string(d, "slide.k"), {});
+  double lowest = 1.0;
+  ASSERT_EQ(s.run([&](const solver::Solver& sv, bool) {
+    for (model::Id id = 101; id <= 104; ++id)
+      lowest = std::min(lowest, sv.state().nodes.z[sv.setup().mesh.find_node(id)]);
+  }),
+            solver::Termination::Normal)
+      << s.error_message();
+  const auto& f = s.state().tie_failed.at(0);
+  const double slide = s.state().nodes.x[s.setup().mesh.find_node(101)] - 0.0025;
+  std::printf("tiebreak, failed ties: %ld of 4 let go; B slid %.4g mm, its bottom at least %.3g "
+              "um below A's top; energy ratio %.6f\n",
+              static_cast<long>(std::count(f.begin(), f.end(), 1)), 1e3 * slide,
+              1e6 * (0.01 - lowest), s.state().energy.ratio());
+  EXPECT_EQ(std::count(f.begin(), f.end(), 1), 4);
+  EXPECT_GT(slide, 5e-3);
+  EXPECT_GT(lowest, 0.01 - 1e-5); // within 1 % of B's height
+  EXPECT_NEAR(s.state().energy.ratio(), 1.0, 0.01);
 }
 
 TEST(Tiebreak, NodesLetGoAtTheirForceCriterion) {
