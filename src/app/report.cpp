@@ -293,16 +293,30 @@ void print_model_summary(std::FILE* out, const model::Model& model, const solver
   }
   for (const auto& t : s.setup().ties) {
     using Tie = model::ContactInterface::Tie;
-    fmt::print(out, "Tied contact {:<9} {}{}: {} slave nodes tied", t.id,
+    using TB = model::ContactInterface::Tiebreak;
+    const bool tiebreak = t.tiebreak.kind != TB::Kind::None;
+    const std::string breaks =
+        !tiebreak ? std::string()
+        : t.tiebreak.kind == TB::Kind::Stress
+            ? fmt::format(", tiebreak at NFLS {:g}, SFLS {:g}, then contact {}", t.tiebreak.normal,
+                          t.tiebreak.shear, t.id)
+            : fmt::format(
+                  ", tiebreak at NFLF {:g}, SFLF {:g} (NEN {:g}, MES {:g}), then contact {}",
+                  t.tiebreak.normal, t.tiebreak.shear, t.tiebreak.n_exp, t.tiebreak.s_exp, t.id);
+    fmt::print(out, "Tied contact {:<9} {}{}{}: {} slave nodes tied", t.id,
                t.kind == Tie::Offset              ? "penalty (offset kept)"
                : t.kind == Tie::ConstrainedOffset ? "constraint (offset kept)"
                                                   : "constraint (nodes moved onto the surface)",
-               t.rotations ? ", rotations tied" : "", t.nodes.size() + t.to_rigid);
+               t.rotations ? ", rotations tied" : "", breaks, t.nodes.size() + t.to_rigid);
     if (t.to_rigid > 0) fmt::print(out, " ({} to a rigid body's surface: nodes of it)", t.to_rigid);
     if (t.moved > 0) fmt::print(out, ", {} moved onto the surface", t.moved);
     fmt::print(out, ", largest gap {:g}", t.largest_gap);
     if (t.already_tied > 0) fmt::print(out, ", {} tied by an earlier tie", t.already_tied);
-    if (!t.untied.empty()) {
+    if (tiebreak && !t.untied.empty()) {
+      // A tiebreak ties the nodes initially on the other surface; the others meet it by contact.
+      fmt::print(out, "; {} of {} slave nodes not initially on the surface (contact only)",
+                 t.untied.size(), t.candidates);
+    } else if (!t.untied.empty()) {
       std::size_t worst = 0;
       for (std::size_t k = 0; k < t.untied.size(); ++k)
         if (t.untied_distance[k] > t.untied_distance[worst]) worst = k;
@@ -417,6 +431,12 @@ void print_run_summary(std::FILE* out, const solver::Solver& s, solver::Terminat
     if (failed > 0)
       fmt::print(out, "failed spot welds {} of {} that can fail (the first at t = {:.6g})\n",
                  failed, welds, first);
+  }
+  for (std::size_t k = 0; k < s.setup().ties.size(); ++k) {
+    const auto& f = s.state().tie_failed.at(k);
+    if (f.empty()) continue; // not a tiebreak
+    fmt::print(out, "tiebreak {}: {} of {} ties failed\n", s.setup().ties[k].id,
+               std::count(f.begin(), f.end(), 1), f.size());
   }
   print_run_warnings(out, s);
   const std::int64_t cycles = st.cycle - start_cycle;
