@@ -14,6 +14,15 @@
 #include <optional>
 
 namespace crumple::app {
+namespace {
+
+/// A beam's current axis, from its node N1 to N2.
+Vec3 beam_axis(const solver::NodalState& n, std::span<const solver::Index> nodes) {
+  return {n.x[nodes[1]] - n.x[nodes[0]], n.y[nodes[1]] - n.y[nodes[0]],
+          n.z[nodes[1]] - n.z[nodes[0]]};
+}
+
+} // namespace
 
 OutputIntervals OutputIntervals::from(const model::Model& m) {
   const double end = m.termination.endtim;
@@ -313,9 +322,7 @@ void Recorder::write_elout(const solver::Solver& s) {
   const auto& n = s.state().nodes;
   for (const auto& [bi, e] : s.setup().history_beams) {
     const auto& blk = s.mesh().blocks[bi];
-    const auto nodes = blk.nodes(e);
-    const double l = std::hypot(n.x[nodes[1]] - n.x[nodes[0]], n.y[nodes[1]] - n.y[nodes[0]],
-                                n.z[nodes[1]] - n.z[nodes[0]]);
+    const double l = norm(beam_axis(n, blk.nodes(e)));
     const auto r = element::beam_resultants(blk.beam, s.state().blocks[bi], e, l);
     const double row[] = {
         s.state().time, static_cast<double>(blk.element_id[e]), r[0], r[1], r[2], r[3], r[4], r[5]};
@@ -469,9 +476,7 @@ void Recorder::write_frame(const solver::Solver& s) {
       if (beam) {
         // The section's mean stress, from the element's axes (r, s, t) to global ones; the
         // largest plastic strain over the section.
-        const auto nodes = blk.nodes(e);
-        const Vec3 d{n.x[nodes[1]] - n.x[nodes[0]], n.y[nodes[1]] - n.y[nodes[0]],
-                     n.z[nodes[1]] - n.z[nodes[0]]};
+        const Vec3 d = beam_axis(n, blk.nodes(e));
         const double l = norm(d);
         const Vec3 r = l > 0.0 ? (1.0 / l) * d : Vec3{1, 0, 0};
         Vec3 sa{0, 0, 0};

@@ -27,14 +27,19 @@ Vec3 solve(const Mat3& a, const Vec3& b) {
   return matvec(inverse(r), b);
 }
 
+/// Every force on node i: internal, external, contact.
+Vec3 node_force(const NodalState& n, std::int32_t i) {
+  return {n.fix[i] + n.fex[i] + n.fcx[i], n.fiy[i] + n.fey[i] + n.fcy[i],
+          n.fiz[i] + n.fez[i] + n.fcz[i]};
+}
+
 /// The total force on the nodes and its moment about `com`, with the nodes' own moments.
 void resultant(const std::vector<std::int32_t>& nodes, const NodalState& n, const Vec3& com,
                Vec3& f, Vec3& mo) {
   f = {};
   mo = {};
   for (auto i : nodes) {
-    const Vec3 fi = {n.fix[i] + n.fex[i] + n.fcx[i], n.fiy[i] + n.fey[i] + n.fcy[i],
-                     n.fiz[i] + n.fez[i] + n.fcz[i]};
+    const Vec3 fi = node_force(n, i);
     f = f + fi;
     mo = mo + cross(Vec3{n.x[i], n.y[i], n.z[i]} - com, fi);
     if (n.has_rotations())
@@ -53,9 +58,7 @@ std::array<double, 2> RigidBody::weld_force(const State& st, const NodalState& n
   const Vec3 alpha = solve(st.inertia, mo - cross(st.omega, matvec(st.inertia, st.omega)));
   const Vec3 r = Vec3{n.x[i], n.y[i], n.z[i]} - st.com;
   const Vec3 a = (1.0 / mass) * f + cross(alpha, r) + cross(st.omega, cross(st.omega, r));
-  const Vec3 fi = {n.fix[i] + n.fex[i] + n.fcx[i], n.fiy[i] + n.fey[i] + n.fcy[i],
-                   n.fiz[i] + n.fez[i] + n.fcz[i]};
-  const Vec3 c = n.mass[i] * a - fi;
+  const Vec3 c = n.mass[i] * a - node_force(n, i);
   const Vec3 d = Vec3{n.x[j], n.y[j], n.z[j]} - Vec3{n.x[i], n.y[i], n.z[i]};
   const double l = norm(d);
   if (!(l > 0.0)) return {0.0, norm(c)};

@@ -17,6 +17,13 @@
 namespace crumple::solver {
 namespace {
 
+/// A segment's (or a face's) corners at t = 0.
+contact::SegmentPoints reference_points(const Mesh& mesh, const std::array<std::int32_t, 4>& n) {
+  contact::SegmentPoints p;
+  for (int a = 0; a < 4; ++a) p[a] = {mesh.x0[n[a]], mesh.y0[n[a]], mesh.z0[n[a]]};
+  return p;
+}
+
 material::Law make_law(const model::Material& m, const model::Model& model) {
   const auto elastic = material::Elastic::make(m.ro, m.e, m.pr);
   // What every J2 law of the deck shares: elasticity, the Cowper-Symonds rate factor and the
@@ -324,10 +331,8 @@ ContactSide surface_of_blocks(const Mesh& mesh, const std::vector<std::size_t>& 
     const FaceOf& o = of[exterior[k]];
     const ElementBlock& blk = mesh.blocks[o.block];
     const auto& face = faces[exterior[k]];
-    contact::SegmentPoints p;
-    for (int a = 0; a < 4; ++a) p[a] = {mesh.x0[face[a]], mesh.y0[face[a]], mesh.z0[face[a]]};
     double area;
-    contact::segment_normal(p, &area);
+    contact::segment_normal(reference_points(mesh, face), &area);
     const double bulk = material::elastic_constants(blk.law).bulk;
     side.segment_stiffness[k] = scale * bulk * area * area / reference_volume(mesh, blk, o.element);
     side.segment_owner[k] = owner_of(exterior[k]);
@@ -396,9 +401,7 @@ void drop_symmetry_faces(ContactSide& side, const Mesh& mesh,
   ContactSide kept;
   for (std::size_t k = 0; k < side.segments.size(); ++k) {
     const auto& n = side.segments[k].n;
-    contact::SegmentPoints p;
-    for (int a = 0; a < 4; ++a) p[a] = {mesh.x0[n[a]], mesh.y0[n[a]], mesh.z0[n[a]]};
-    const Vec3 normal = contact::segment_normal(p);
+    const Vec3 normal = contact::segment_normal(reference_points(mesh, n));
     bool on_plane = false;
     for (int d = 0; d < 3 && !on_plane; ++d)
       on_plane = std::abs(normal[d]) > 1.0 - 1e-3 && std::all_of(n.begin(), n.end(), [&](Index i) {
@@ -1743,21 +1746,16 @@ Setup build_setup(const model::Model& model) {
       std::vector<std::int32_t> slot_of(mesh.num_nodes(), -1), tied_of(mesh.num_nodes(), -1);
       for (std::size_t k = 0; k < a.slaves.size(); ++k)
         slot_of[a.slaves[k]] = static_cast<std::int32_t>(k);
-      auto points = [&](const contact::Segment& seg) {
-        contact::SegmentPoints p;
-        for (int k = 0; k < 4; ++k)
-          p[k] = {mesh.x0[seg.n[k]], mesh.y0[seg.n[k]], mesh.z0[seg.n[k]]};
-        return p;
-      };
       std::vector<Vec3> facing(t.nodes.size());
       for (std::size_t k = 0; k < t.nodes.size(); ++k) {
         tied_of[t.nodes[k].slave] = static_cast<std::int32_t>(k);
-        facing[k] = contact::segment_normal(points(b.segments[t.nodes[k].segment]));
+        facing[k] =
+            contact::segment_normal(reference_points(mesh, b.segments[t.nodes[k].segment].n));
       }
       t.area.assign(t.nodes.size(), 0.0);
       for (const auto& seg : a.segments) {
         double da;
-        const Vec3 na = contact::segment_normal(points(seg), &da);
+        const Vec3 na = contact::segment_normal(reference_points(mesh, seg.n), &da);
         const bool tri = seg.n[2] == seg.n[3];
         for (int c = 0; c < (tri ? 3 : 4); ++c)
           if (const auto k = tied_of[seg.n[c]]; k >= 0)
@@ -1787,11 +1785,8 @@ Setup build_setup(const model::Model& model) {
     std::size_t count = 0;
     for (const auto& side : cs.sides)
       for (const auto& seg : side.segments) {
-        contact::SegmentPoints p;
-        for (int k = 0; k < 4; ++k)
-          p[k] = {mesh.x0[seg.n[k]], mesh.y0[seg.n[k]], mesh.z0[seg.n[k]]};
         double area;
-        contact::segment_normal(p, &area);
+        contact::segment_normal(reference_points(mesh, seg.n), &area);
         size += std::sqrt(area);
         ++count;
       }

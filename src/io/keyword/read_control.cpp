@@ -421,11 +421,10 @@ void read_database_history_beam(ReadContext& ctx, const Block& block) {
   const bool sets = block.base == "*DATABASE_HISTORY_BEAM_SET";
   const bool headed = block.has_option("ID");
   for (CardStream cards(block); cards.more();) {
-    const Card c = cards.next(headed ? Layout(with_heading) : Layout(layout));
-    for (const std::string_view f :
-         headed ? std::vector<std::string_view>{"ID"}
-                : std::vector<std::string_view>{"ID1", "ID2", "ID3", "ID4", "ID5", "ID6", "ID7",
-                                                "ID8"}) {
+    const Layout fields = headed ? Layout(with_heading) : Layout(layout);
+    const Card c = cards.next(fields);
+    for (const FieldDef& def : headed ? fields.first(1) : fields) { // (not the HEADING)
+      const std::string_view f = def.name;
       const Id id = c.id(f);
       if (id < 0) throw c.error(f, "id must be positive, got '" + c.text(f) + "'");
       if (id == 0) continue;
